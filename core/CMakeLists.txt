@@ -1,0 +1,30 @@
+# stria_core: the whole method, no Qt. Each folder is its own static library so the dependency
+# direction (ops -> everything -> geometry) is enforced by the linker, and so a module builds and
+# tests on its own. Sources are globbed per folder: a new file needs no edit here.
+configure_file(version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/stria/version.h" @ONLY)
+
+function(stria_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "DEPS")
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
+  if(sources)
+    add_library(stria_${name} STATIC ${sources})
+    set(scope PUBLIC)
+  else()
+    add_library(stria_${name} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(stria_${name} ${scope} "${CMAKE_SOURCE_DIR}"
+                             "${CMAKE_CURRENT_BINARY_DIR}/generated")
+  target_link_libraries(stria_${name} ${scope} ${ARG_DEPS})
+endfunction()
+
+stria_module(geometry DEPS Eigen3::Eigen opencv_core)
+stria_module(camera DEPS stria_geometry opencv_imgproc opencv_calib3d opencv_features2d)
+stria_module(robot DEPS stria_geometry)
+stria_module(io DEPS stria_camera stria_geometry opencv_imgcodecs nlohmann_json::nlohmann_json)
+stria_module(sim DEPS stria_camera stria_robot stria_geometry stria_io opencv_imgcodecs)
+stria_module(ops DEPS stria_io stria_camera stria_robot stria_geometry stria_sim Ceres::ceres)
+
+add_library(stria_core INTERFACE)
+target_link_libraries(stria_core INTERFACE stria_ops stria_sim stria_io stria_camera stria_robot
+                      stria_geometry)

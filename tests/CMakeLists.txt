@@ -1,0 +1,41 @@
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+include(GoogleTest)
+
+# Where the real sample data lives; tests skip (with a message) when it is absent.
+if(EXISTS "${STRIA_SHARED_DATA_DIR}")
+  message(STATUS "Stria shared sample data: ${STRIA_SHARED_DATA_DIR}")
+else()
+  message(WARNING "Stria shared sample data not found at ${STRIA_SHARED_DATA_DIR}: real-data tests will skip")
+endif()
+
+add_library(stria_test_support STATIC support/test_support.cpp)
+target_include_directories(stria_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(stria_test_support PUBLIC stria_core GTest::gtest)
+target_compile_definitions(stria_test_support PUBLIC
+  STRIA_SHARED_DATA_DIR="${STRIA_SHARED_DATA_DIR}"
+  STRIA_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  STRIA_BINARY="$<TARGET_FILE:stria>")
+
+# One GoogleTest executable per module folder: tests/<module>/*_test.cpp.
+set(STRIA_TEST_MODULES geometry camera robot sim io ops app)
+foreach(module IN LISTS STRIA_TEST_MODULES)
+  file(GLOB test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp")
+  if(test_sources)
+    add_executable(${module}_tests ${test_sources})
+    target_link_libraries(${module}_tests PRIVATE stria_test_support GTest::gtest_main)
+    add_dependencies(${module}_tests stria)
+    gtest_discover_tests(${module}_tests
+      TEST_PREFIX "${module}."
+      DISCOVERY_TIMEOUT 60
+      PROPERTIES TIMEOUT 900)
+  endif()
+endforeach()
+
+# Google Benchmark programs: measurements, not tests. Built, not run by ctest.
+file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp")
+foreach(source IN LISTS bench_sources)
+  get_filename_component(name "${source}" NAME_WE)
+  add_executable(${name} "${source}")
+  target_link_libraries(${name} PRIVATE stria_core benchmark::benchmark benchmark::benchmark_main)
+endforeach()
