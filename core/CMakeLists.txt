@@ -23,6 +23,12 @@ stria_module(camera DEPS stria_geometry opencv_imgproc opencv_calib3d opencv_fea
 stria_module(robot DEPS stria_geometry)
 stria_module(io DEPS stria_camera stria_geometry opencv_imgcodecs nlohmann_json::nlohmann_json)
 stria_module(sim DEPS stria_camera stria_robot stria_geometry stria_io opencv_imgcodecs)
+# The shipped rig files are compiled into stria_sim so `stria demo` works from anywhere.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/resources/rigs/paper.yaml")
+file(READ "${CMAKE_SOURCE_DIR}/resources/rigs/paper.yaml" STRIA_PAPER_RIG_YAML)
+configure_file(sim/builtin_rigs.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_rigs.cpp" @ONLY)
+target_sources(stria_sim PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_rigs.cpp")
+
 stria_module(ops DEPS stria_io stria_camera stria_robot stria_geometry stria_sim Ceres::ceres)
 
 add_library(stria_core INTERFACE)

@@ -1,0 +1,63 @@
+#include "app/cli/commands.h"
+
+namespace stria::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+      {"demo", "run the method on the virtual rig and report its accuracy against the truth",
+       "usage: stria demo [--rig RIG.yaml] [--seed N] [--views N] [--work DIR] [--json]\n"
+       "\n"
+       "Renders a session from the virtual rig (default: the built-in paper rig), calibrates\n"
+       "from the rendered images only, and prints estimated against true values with errors.\n"
+       "\n"
+       "  --rig FILE   rig file (docs/rig-file.md); default resources/rigs/paper.yaml, built in\n"
+       "  --seed N     random seed for poses and noise (default 1); same seed, same images\n"
+       "  --views N    camera-calibration views (default 20)\n"
+       "  --work DIR   where the session and calibration go (empty or new; default a new\n"
+       "               folder under the temp dir, printed and kept)\n"
+       "  --json       one JSON object on stdout: rig, seed, session, calibration,\n"
+       "               camera {true, estimated, rms_px, loo_rms_px, views_used, errors}\n",
+       runDemo},
+      {"simulate", "render a session folder (images, robot poses, ground truth) from a rig",
+       "usage: stria simulate --out DIR [--rig RIG.yaml] [--seed N] [--views N] [--no-noise]\n"
+       "                      [--json]\n"
+       "\n"
+       "Writes a session folder (docs/session-layout.md): camera/view_NNN.png with the board\n"
+       "held by the robot at varied poses, camera/view_NNN.yaml with the flange pose as the\n"
+       "controller reports it, session.yaml, and ground_truth.yaml (for tests and reports).\n"
+       "\n"
+       "  --out DIR    new or empty folder for the session\n"
+       "  --rig FILE   rig file; default the built-in paper rig\n"
+       "  --seed N     random seed (default 1)\n"
+       "  --views N    camera-calibration views (default 20, 3..500)\n"
+       "  --no-noise   no sensor noise and no robot repeatability (blur stays)\n"
+       "  --json       print {session, camera_views, seconds, rig, seed}\n",
+       runSimulate},
+      {"calibrate camera", "calibrate camera intrinsics from board images",
+       "usage: stria calibrate camera --board SPEC --images FILE... --out CALIB.yaml\n"
+       "                              [--fix-aspect-ratio] [--zero-tangent] [--k3]\n"
+       "                              [--fix-principal-point] [--detector auto|sb|classic]\n"
+       "                              [--cross-validate] [--exclude-outliers] [--json]\n"
+       "\n"
+       "  --board SPEC          chessboard:COLSxROWS:SQUARE_MM (inner corners),\n"
+       "                        circles:COLSxROWS:SPACING_MM, acircles:COLSxROWS:SPACING_MM\n"
+       "  --images FILE...      image files or quoted globs ('dir/*.png')\n"
+       "  --out CALIB.yaml      rig calibration file; its camera section is (re)written and\n"
+       "                        other sections are kept\n"
+       "  --fix-aspect-ratio    fx = fy\n"
+       "  --zero-tangent        p1 = p2 = 0\n"
+       "  --k3                  estimate k3 (default k3 = 0)\n"
+       "  --fix-principal-point cx, cy at the image centre\n"
+       "  --detector D          chessboard detector: auto (sector-based, falls back to classic +\n"
+       "                        cornerSubPix), sb, classic\n"
+       "  --cross-validate      leave-one-out: calibrate without each view, fit only its pose,\n"
+       "                        report its reprojection RMS (loo_rms_px)\n"
+       "  --exclude-outliers    re-solve without views whose RMS is over 3x the median\n"
+       "  --json                one JSON object: rms_px, fx, fy, cx, cy, dist, std_*, views_used,\n"
+       "                        views_rejected, per_view_rms_px, outliers, coverage, loo_rms_px\n",
+       runCalibrateCamera},
+  };
+  return table;
+}
+
+}  // namespace stria::cli

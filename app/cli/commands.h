@@ -1,0 +1,24 @@
+#pragma once
+// The `stria` subcommands. Each parses its arguments, calls one core/ops operation and prints
+// human-readable text or, with --json, one JSON object on stdout. Return value = exit code.
+#include <string>
+#include <vector>
+
+#include "app/cli/args.h"
+
+namespace stria::cli {
+
+struct Command {
+  const char* name;     // "simulate", "calibrate camera", ...
+  const char* summary;  // one line for `stria --help`
+  const char* help;     // full text for `stria NAME --help`
+  int (*run)(Args& args);
+};
+
+const std::vector<Command>& commands();
+
+int runSimulate(Args& args);
+int runCalibrateCamera(Args& args);
+int runDemo(Args& args);
+
+}  // namespace stria::cli

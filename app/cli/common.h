@@ -1,0 +1,21 @@
+#pragma once
+// Pieces several commands share: the --rig option, progress on stderr, JSON of core types.
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+#include "app/cli/args.h"
+#include "core/camera/camera_model.h"
+#include "core/geometry/progress.h"
+#include "core/sim/rig.h"
+
+namespace stria::cli {
+
+// --rig FILE, or the built-in paper rig.
+sim::Rig rigOption(Args& args);
+// Progress lines on stderr when it is a terminal (and not in --json mode), nothing otherwise.
+Progress terminalProgress(bool quiet);
+nlohmann::json cameraJson(const CameraModel& model);
+// Prints `j` on stdout, pretty, followed by a newline.
+void printJson(const nlohmann::json& j);
+
+}  // namespace stria::cli

@@ -1,0 +1,78 @@
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "app/cli/commands.h"
+#include "app/cli/common.h"
+#include "core/ops/demo.h"
+
+namespace stria::cli {
+namespace {
+
+std::filesystem::path makeWorkDir() {
+  std::string tmpl = (std::filesystem::temp_directory_path() / "stria-demo-XXXXXX").string();
+  if (!mkdtemp(tmpl.data())) throw std::runtime_error("demo: cannot create a temporary folder");
+  return tmpl;
+}
+
+void printHuman(const ops::DemoResult& r, const sim::Rig& rig) {
+  const auto& a = r.camera;
+  std::printf("Stria demo on the virtual rig '%s' (%s)\n", rig.name.c_str(), rig.source.c_str());
+  std::printf("session: %s   calibration: %s\n\n", r.session_dir.c_str(), r.calibration_file.c_str());
+  std::printf("Camera calibration from %d rendered views (%.1f s to render, %.1f s to calibrate)\n",
+              a.views_used, r.simulate_seconds, r.calibrate_seconds);
+  std::printf("  %-4s %14s %14s %12s\n", "", "true", "estimated", "error");
+  std::printf("  %-4s %14.4f %14.4f %+11.4f%%\n", "fx", a.truth.fx, a.estimated.fx, a.fx_error_pct);
+  std::printf("  %-4s %14.4f %14.4f %+11.4f%%\n", "fy", a.truth.fy, a.estimated.fy, a.fy_error_pct);
+  std::printf("  %-4s %14.4f %14.4f %+9.4f px\n", "cx", a.truth.cx, a.estimated.cx, a.cx_error_px);
+  std::printf("  %-4s %14.4f %14.4f %+9.4f px\n", "cy", a.truth.cy, a.estimated.cy, a.cy_error_px);
+  const char* names[5] = {"k1", "k2", "p1", "p2", "k3"};
+  const double t[5] = {a.truth.dist.k1, a.truth.dist.k2, a.truth.dist.p1, a.truth.dist.p2,
+                       a.truth.dist.k3};
+  const double e[5] = {a.estimated.dist.k1, a.estimated.dist.k2, a.estimated.dist.p1,
+                       a.estimated.dist.p2, a.estimated.dist.k3};
+  for (int i = 0; i < 5; ++i)
+    std::printf("  %-4s %14.6f %14.6f %+12.6f\n", names[i], t[i], e[i], e[i] - t[i]);
+  std::printf("  RMS reprojection %.4f px, leave-one-out %.4f px\n", a.rms_px, a.loo_rms_px);
+  std::printf("  largest image displacement between estimated and true model: %.4f px\n",
+              a.max_model_difference_px);
+}
+
+}  // namespace
+
+int runDemo(Args& args) {
+  ops::DemoOptions o;
+  o.rig = rigOption(args);
+  o.seed = static_cast<uint64_t>(args.integer("--seed", 1));
+  o.camera_views = static_cast<int>(args.integer("--views", 20));
+  const auto work = args.value("--work");
+  const bool json = args.flag("--json");
+  args.finish();
+  o.work_dir = work ? std::filesystem::path(*work) : makeWorkDir();
+  const auto r = ops::runDemo(o, terminalProgress(json));
+  if (!json) {
+    printHuman(r, o.rig);
+    return 0;
+  }
+  const auto& a = r.camera;
+  printJson({{"rig", o.rig.name},
+             {"seed", o.seed},
+             {"session", r.session_dir.string()},
+             {"calibration", r.calibration_file.string()},
+             {"camera",
+              {{"true", cameraJson(a.truth)},
+               {"estimated", cameraJson(a.estimated)},
+               {"rms_px", a.rms_px},
+               {"loo_rms_px", a.loo_rms_px},
+               {"views_used", a.views_used},
+               {"errors",
+                {{"fx_pct", a.fx_error_pct},
+                 {"fy_pct", a.fy_error_pct},
+                 {"cx_px", a.cx_error_px},
+                 {"cy_px", a.cy_error_px},
+                 {"max_model_difference_px", a.max_model_difference_px}}}}},
+             {"seconds", {{"simulate", r.simulate_seconds}, {"calibrate", r.calibrate_seconds}}}});
+  return 0;
+}
+
+}  // namespace stria::cli

@@ -1,0 +1,126 @@
+#include "core/camera/detect.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/features2d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+namespace stria {
+
+namespace {
+
+// Smallest distance between neighbouring points of the grid (pixels).
+double minNeighbourSpacing(const std::vector<cv::Point2f>& pts, int cols, int rows) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) {
+      const cv::Point2f& p = pts[static_cast<size_t>(i * cols + j)];
+      if (j + 1 < cols)
+        best = std::min(best, cv::norm(pts[static_cast<size_t>(i * cols + j + 1)] - p));
+      if (i + 1 < rows)
+        best = std::min(best, cv::norm(pts[static_cast<size_t>((i + 1) * cols + j)] - p));
+    }
+  return best;
+}
+
+// Reverses every row when the grid is mirrored in the image (see detect.h).
+void makeRightHanded(std::vector<cv::Point2f>* pts, int cols, int rows) {
+  if (cols < 2 || rows < 2) return;
+  const cv::Point2f& p0 = (*pts)[0];
+  const cv::Point2f ex = (*pts)[static_cast<size_t>(cols - 1)] - p0;
+  const cv::Point2f ey = (*pts)[static_cast<size_t>((rows - 1) * cols)] - p0;
+  if (ex.x * ey.y - ex.y * ey.x >= 0) return;  // u x v orientation already
+  for (int i = 0; i < rows; ++i)
+    std::reverse(pts->begin() + i * cols, pts->begin() + (i + 1) * cols);
+}
+
+bool detectSB(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f>* pts) {
+  return cv::findChessboardCornersSB(
+      gray, board.patternSize(), *pts,
+      cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY);
+}
+
+bool detectClassic(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f>* pts) {
+  if (!cv::findChessboardCorners(gray, board.patternSize(), *pts,
+                                 cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE))
+    return false;
+  // Search window half-size from the corner spacing: large enough to average over the corner,
+  // small enough never to reach the neighbouring corner.
+  const double spacing = minNeighbourSpacing(*pts, board.cols, board.rows);
+  const int half = std::max(2, std::min(11, static_cast<int>(spacing / 3)));
+  cv::cornerSubPix(gray, *pts, cv::Size(half, half), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 30, 0.01));
+  return true;
+}
+
+bool detectCircles(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f>* pts) {
+  cv::SimpleBlobDetector::Params params;
+  params.minArea = 10;
+  // Large circles (a close board) can cover a good part of the image.
+  params.maxArea = static_cast<float>(gray.total()) / 4.f;
+  params.minDistBetweenBlobs = 5;
+  params.filterByInertia = true;
+  params.minInertiaRatio = 0.05f;  // strongly foreshortened circles are thin ellipses
+  params.filterByConvexity = true;
+  params.minConvexity = 0.8f;
+  const cv::Ptr<cv::FeatureDetector> blobs = cv::SimpleBlobDetector::create(params);
+  const int base = board.type == BoardType::AsymmetricCircles ? cv::CALIB_CB_ASYMMETRIC_GRID
+                                                              : cv::CALIB_CB_SYMMETRIC_GRID;
+  if (cv::findCirclesGrid(gray, board.patternSize(), *pts, base, blobs)) return true;
+  pts->clear();
+  return cv::findCirclesGrid(gray, board.patternSize(), *pts, base | cv::CALIB_CB_CLUSTERING,
+                             blobs);
+}
+
+}  // namespace
+
+cv::Mat toGray8(const cv::Mat& image) {
+  if (image.empty()) throw std::invalid_argument("detectBoard: image is empty");
+  const int ch = image.channels();
+  if (ch != 1 && ch != 3 && ch != 4)
+    throw std::invalid_argument("detectBoard: image has " + std::to_string(ch) +
+                                " channels (expected 1, 3 or 4)");
+  cv::Mat gray;
+  if (ch == 1)
+    gray = image;
+  else
+    cv::cvtColor(image, gray, ch == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
+  if (gray.depth() == CV_8U) return gray;
+  if (gray.depth() != CV_16U)
+    throw std::invalid_argument("detectBoard: image depth must be 8-bit or 16-bit unsigned");
+  double max_value = 0;
+  cv::minMaxLoc(gray, nullptr, &max_value);
+  cv::Mat out;
+  gray.convertTo(out, CV_8U, max_value > 0 ? 255.0 / max_value : 1.0);
+  return out;
+}
+
+Detection detectBoard(const cv::Mat& image, const BoardSpec& board, ChessboardDetector detector) {
+  board.check();
+  const cv::Mat gray = toGray8(image);
+  Detection d;
+  std::vector<cv::Point2f> pts;
+  if (board.type == BoardType::Chessboard) {
+    if (detector != ChessboardDetector::Classic && detectSB(gray, board, &pts)) {
+      d.method = "sb";
+    } else if (detector != ChessboardDetector::SectorBased) {
+      pts.clear();
+      if (detectClassic(gray, board, &pts)) d.method = "classic";
+    }
+  } else if (detectCircles(gray, board, &pts)) {
+    d.method = "circles";
+  }
+  if (d.method.empty() || pts.size() != static_cast<size_t>(board.pointCount())) {
+    d.method.clear();
+    return d;
+  }
+  if (board.type != BoardType::AsymmetricCircles) makeRightHanded(&pts, board.cols, board.rows);
+  d.found = true;
+  d.points = std::move(pts);
+  return d;
+}
+
+}  // namespace stria

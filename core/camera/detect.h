@@ -1,0 +1,42 @@
+#pragma once
+// Target detection in one image: chessboard corners and circle-grid centres, sub-pixel.
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "core/camera/board.h"
+
+namespace stria {
+
+enum class ChessboardDetector {
+  Auto,         // cv::findChessboardCornersSB, falling back to Classic when it finds nothing
+  SectorBased,  // only cv::findChessboardCornersSB (NORMALIZE_IMAGE | EXHAUSTIVE | ACCURACY)
+  Classic,      // only cv::findChessboardCorners (ADAPTIVE_THRESH | NORMALIZE_IMAGE) + cornerSubPix
+};
+
+struct Detection {
+  bool found = false;
+  // board.pointCount() points when found, in BoardSpec::objectPoints() order; empty otherwise.
+  std::vector<cv::Point2f> points;
+  std::string method;  // "sb", "classic" or "circles"; empty when not found
+};
+
+// Converts an 8- or 16-bit, 1-, 3- or 4-channel image to 8-bit gray (16-bit is scaled so that
+// the image maximum maps to 255). Throws std::invalid_argument for other types or an empty image.
+cv::Mat toGray8(const cv::Mat& image);
+
+// Finds `board` in `image` (8/16-bit, 1/3/4 channels). Never throws for "board not visible"
+// (returns found = false); throws std::invalid_argument for an unusable image or board spec.
+//
+// Point order: row by row as OpenCV's detectors return them, so point k matches
+// board.objectPoints()[k]. For chessboards and symmetric circle grids the order is additionally
+// made right-handed in the image (each row is reversed if needed so that, seen in the image,
+// board x -> board y turns clockwise like u -> v), which means the board frame's z axis always
+// points away from the camera, T_cam_board is a "front" view, and SB and Classic agree up to
+// the board's 180-degree symmetry. That remaining 180-degree ambiguity of a plain chessboard or
+// grid is not resolved: which end is point 0 is OpenCV's choice. Asymmetric grids keep
+// OpenCV's order (their layout fixes the orientation).
+Detection detectBoard(const cv::Mat& image, const BoardSpec& board,
+                      ChessboardDetector detector = ChessboardDetector::Auto);
+
+}  // namespace stria

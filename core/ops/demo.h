@@ -1,0 +1,44 @@
+#pragma once
+// `stria demo`: the whole method on the virtual rig, from rendered images only, then an accuracy
+// report against the rig's ground truth (this is the one place besides tests that reads it).
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+
+#include "core/camera/camera_model.h"
+#include "core/geometry/progress.h"
+#include "core/ops/calibrate_camera.h"
+#include "core/sim/rig.h"
+
+namespace stria::ops {
+
+struct DemoOptions {
+  sim::Rig rig;
+  uint64_t seed = 1;
+  int camera_views = 20;
+  std::filesystem::path work_dir;  // session and calibration go here; must be empty or absent
+  void check() const;
+};
+
+struct CameraAccuracy {
+  CameraModel truth, estimated;
+  double rms_px = 0;
+  double loo_rms_px = 0;
+  double fx_error_pct = 0, fy_error_pct = 0;  // (estimated - true) / true * 100
+  double cx_error_px = 0, cy_error_px = 0;
+  // Pixel displacement between the estimated and the true model over the image (max over a grid
+  // of points at the true working distance): what a wrong model costs in practice.
+  double max_model_difference_px = 0;
+  int views_used = 0;
+};
+
+struct DemoResult {
+  std::filesystem::path session_dir;
+  std::filesystem::path calibration_file;
+  CameraAccuracy camera;
+  double simulate_seconds = 0, calibrate_seconds = 0;
+};
+
+DemoResult runDemo(const DemoOptions& options, const Progress& progress = {});
+
+}  // namespace stria::ops

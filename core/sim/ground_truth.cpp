@@ -1,0 +1,86 @@
+#include "core/sim/ground_truth.h"
+
+#include <stdexcept>
+
+#include "core/io/atomic_write.h"
+#include "core/io/yaml_util.h"
+
+namespace stria::sim {
+namespace {
+
+std::vector<double> flat(const Pose& T) {
+  const auto m = toRowMajor(T);
+  return {m.begin(), m.end()};
+}
+
+Pose readPose(const YamlMap& m, const std::string& key) {
+  const auto v = m.getReals(key, 16);
+  std::array<double, 16> a;
+  std::copy(v.begin(), v.end(), a.begin());
+  try {
+    return fromRowMajor(a);
+  } catch (const std::invalid_argument& e) {
+    m.fail(key, e.what());
+  }
+}
+
+}  // namespace
+
+void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& t) {
+  writeYamlAtomic(file, [&](cv::FileStorage& f) {
+    f << "format_version" << t.format_version;
+    writeYamlString(f, "note", "virtual rig ground truth: for tests and accuracy reports only");
+    writeYamlString(f, "rig", t.rig);
+    writeYamlString(f, "seed", std::to_string(t.seed));
+    f << "camera" << "{";
+    f << "width" << t.camera.width << "height" << t.camera.height;
+    f << "fx" << t.camera.fx << "fy" << t.camera.fy << "cx" << t.camera.cx << "cy" << t.camera.cy;
+    const auto& d = t.camera.dist;
+    f << "dist" << std::vector<double>{d.k1, d.k2, d.p1, d.p2, d.k3};
+    f << "}";
+    f << "T_base_cam" << flat(t.T_base_cam);
+    f << "T_flange_board" << flat(t.T_flange_board);
+    f << "T_flange_tool" << flat(t.T_flange_tool);
+    f << "camera_views" << "[";
+    for (const auto& v : t.camera_views) {
+      f << "{";
+      writeYamlString(f, "name", v.name);
+      f << "T_cam_board" << flat(v.T_cam_board);
+      f << "T_base_flange" << flat(v.T_base_flange);
+      f << "}";
+    }
+    f << "]";
+  });
+}
+
+GroundTruth readGroundTruth(const std::filesystem::path& file) {
+  cv::FileStorage fs = openYamlForRead(file);
+  const YamlMap m(fs.root(), file);
+  GroundTruth t;
+  t.format_version = m.getInt("format_version");
+  if (t.format_version > 1) m.fail("format_version", "is newer than this Stria reads (1)");
+  t.rig = m.getString("rig");
+  t.seed = std::stoull(m.getString("seed"));
+  const YamlMap c = m.getMap("camera");
+  t.camera.width = c.getInt("width");
+  t.camera.height = c.getInt("height");
+  t.camera.fx = c.getReal("fx");
+  t.camera.fy = c.getReal("fy");
+  t.camera.cx = c.getReal("cx");
+  t.camera.cy = c.getReal("cy");
+  const auto d = c.getReals("dist", 5);
+  t.camera.dist = {d[0], d[1], d[2], d[3], d[4]};
+  t.T_base_cam = readPose(m, "T_base_cam");
+  t.T_flange_board = readPose(m, "T_flange_board");
+  t.T_flange_tool = readPose(m, "T_flange_tool");
+  const cv::FileNode views = m.raw("camera_views");
+  int i = 0;
+  for (const auto& node : views) {
+    const YamlMap v(node, file, "camera_views[" + std::to_string(i++) + "]");
+    t.camera_views.push_back({v.getString("name"), readPose(v, "T_cam_board"),
+                              readPose(v, "T_base_flange")});
+  }
+  return t;
+}
+
+}  // namespace stria::sim

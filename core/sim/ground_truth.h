@@ -1,0 +1,33 @@
+#pragma once
+// ground_truth.yaml: what the virtual rig really was when it rendered a session. Only tests and
+// accuracy reports (stria demo) read it; estimation code never does.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/camera/camera_model.h"
+#include "core/geometry/transform.h"
+
+namespace stria::sim {
+
+struct GroundTruthView {
+  std::string name;
+  Pose T_cam_board = Pose::Identity();
+  Pose T_base_flange = Pose::Identity();  // true flange pose (not what the controller reported)
+};
+
+struct GroundTruth {
+  int format_version = 1;
+  std::string rig;
+  uint64_t seed = 0;
+  CameraModel camera;
+  Pose T_base_cam = Pose::Identity();
+  Pose T_flange_board = Pose::Identity();
+  Pose T_flange_tool = Pose::Identity();
+  std::vector<GroundTruthView> camera_views;
+};
+
+void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& truth);
+GroundTruth readGroundTruth(const std::filesystem::path& file);
+
+}  // namespace stria::sim

@@ -1,0 +1,322 @@
+#include "core/sim/rig.h"
+
+#include <cmath>
+#include <fstream>
+#include <opencv2/core/persistence.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/geometry/rotation.h"
+
+namespace stria::sim {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// Reads keys from one YAML map and names the file and the key path in every error.
+class Reader {
+ public:
+  Reader(const cv::FileNode& node, std::string source, std::string path)
+      : node_(node), source_(std::move(source)), path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw std::runtime_error(source_ + ": key '" + join(key) + "': " + what);
+  }
+  bool has(const std::string& key) const { return !node_[key].empty(); }
+  Reader child(const std::string& key) const {
+    const cv::FileNode n = node_[key];
+    if (n.empty() || !n.isMap()) fail(key, "missing or not a map");
+    return Reader(n, source_, join(key));
+  }
+  double number(const std::string& key) const {
+    const cv::FileNode n = node_[key];
+    if (n.empty()) fail(key, "missing");
+    if (!n.isReal() && !n.isInt()) fail(key, "not a number");
+    const double v = static_cast<double>(n);
+    if (!std::isfinite(v)) fail(key, "not finite");
+    return v;
+  }
+  double number(const std::string& key, double fallback) const {
+    return has(key) ? number(key) : fallback;
+  }
+  int integer(const std::string& key) const {
+    const double v = number(key);
+    if (v != std::floor(v)) fail(key, "not an integer");
+    return static_cast<int>(v);
+  }
+  int integer(const std::string& key, int fallback) const {
+    return has(key) ? integer(key) : fallback;
+  }
+  std::string text(const std::string& key) const {
+    const cv::FileNode n = node_[key];
+    if (n.empty() || !n.isString()) fail(key, "missing or not a string");
+    return static_cast<std::string>(n);
+  }
+  std::string text(const std::string& key, const std::string& fallback) const {
+    return has(key) ? text(key) : fallback;
+  }
+  std::vector<double> numbers(const std::string& key, size_t count) const {
+    const cv::FileNode n = node_[key];
+    if (n.empty() || !n.isSeq()) fail(key, "missing or not a sequence");
+    if (count != 0 && n.size() != count)
+      fail(key, "expected " + std::to_string(count) + " numbers, got " + std::to_string(n.size()));
+    std::vector<double> out;
+    for (const auto& item : n) {
+      if (!item.isReal() && !item.isInt()) fail(key, "contains a non-number");
+      out.push_back(static_cast<double>(item));
+      if (!std::isfinite(out.back())) fail(key, "contains a non-finite number");
+    }
+    return out;
+  }
+  Eigen::Vector3d vec3(const std::string& key) const {
+    const auto v = numbers(key, 3);
+    return {v[0], v[1], v[2]};
+  }
+  // A pose map: xyz_mm [x, y, z] and abc_deg [A, B, C] (KUKA ZYX intrinsic).
+  Pose pose(const std::string& key) const {
+    const Reader p = child(key);
+    Pose T = Pose::Identity();
+    T.translation() = p.vec3("xyz_mm");
+    const Eigen::Vector3d abc = p.vec3("abc_deg") * kDeg;
+    T.linear() = rotationFromValues(RotationConvention::KukaABC, {abc[0], abc[1], abc[2]});
+    return T;
+  }
+  const cv::FileNode& node() const { return node_; }
+  const std::string& source() const { return source_; }
+  std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+ private:
+  cv::FileNode node_;
+  std::string source_;
+  std::string path_;
+};
+
+void requireRange(const Reader& r, const std::string& key, double v, double lo, double hi) {
+  if (!(v >= lo && v <= hi))
+    r.fail(key, "value " + std::to_string(v) + " outside [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "]");
+}
+
+SimCamera readCamera(const Reader& r) {
+  SimCamera c;
+  c.model.width = r.integer("width");
+  c.model.height = r.integer("height");
+  c.model.fx = r.number("fx");
+  c.model.fy = r.number("fy");
+  c.model.cx = r.number("cx");
+  c.model.cy = r.number("cy");
+  const auto d = r.numbers("dist", 5);
+  c.model.dist = {d[0], d[1], d[2], d[3], d[4]};
+  try {
+    c.model.check();
+  } catch (const std::exception& e) {
+    r.fail("", e.what());
+  }
+  c.bit_depth = r.integer("bit_depth", 8);
+  if (c.bit_depth != 8 && c.bit_depth != 12 && c.bit_depth != 16)
+    r.fail("bit_depth", "must be 8, 12 or 16");
+  c.read_noise_dn = r.number("read_noise_dn", c.read_noise_dn);
+  c.full_well_electrons = r.number("full_well_electrons", c.full_well_electrons);
+  c.blur_sigma_px = r.number("blur_sigma_px", c.blur_sigma_px);
+  c.exposure = r.number("exposure", c.exposure);
+  c.white_level = r.number("white_level", c.white_level);
+  c.black_level_dn = r.number("black_level_dn", c.black_level_dn);
+  c.ambient = r.number("ambient", c.ambient);
+  c.edge_samples = r.integer("edge_samples", c.edge_samples);
+  requireRange(r, "read_noise_dn", c.read_noise_dn, 0, 1e4);
+  requireRange(r, "full_well_electrons", c.full_well_electrons, 0, 1e7);
+  requireRange(r, "blur_sigma_px", c.blur_sigma_px, 0, 20);
+  requireRange(r, "exposure", c.exposure, 0, 1e3);
+  requireRange(r, "white_level", c.white_level, 0, 1);
+  requireRange(r, "ambient", c.ambient, 0, 1);
+  requireRange(r, "edge_samples", c.edge_samples, 1, 64);
+  c.T_base_cam = r.pose("T_base_cam");
+  return c;
+}
+
+SimGalvo readGalvo(const Reader& r) {
+  SimGalvo g;
+  g.T_cam_galvo = r.pose("T_cam_galvo");
+  g.mirror_offset_mm = r.number("mirror_offset_mm", g.mirror_offset_mm);
+  g.angle_at_zero_deg = r.number("angle_at_zero_deg", g.angle_at_zero_deg);
+  g.deg_per_volt = r.number("deg_per_volt", g.deg_per_volt);
+  g.voltage_min = r.number("voltage_min", g.voltage_min);
+  g.voltage_max = r.number("voltage_max", g.voltage_max);
+  g.angle_jitter_deg = r.number("angle_jitter_deg", g.angle_jitter_deg);
+  if (!(g.voltage_min < g.voltage_max)) r.fail("voltage_min", "must be below voltage_max");
+  if (g.deg_per_volt == 0) r.fail("deg_per_volt", "must not be zero");
+  requireRange(r, "angle_jitter_deg", g.angle_jitter_deg, 0, 10);
+  return g;
+}
+
+SimLaser readLaser(const Reader& r) {
+  SimLaser l;
+  l.origin_galvo_mm = r.vec3("origin_galvo_mm");
+  l.direction_galvo = r.vec3("direction_galvo");
+  if (l.direction_galvo.norm() < 1e-9) r.fail("direction_galvo", "must not be zero");
+  l.direction_galvo.normalize();
+  l.sheet_sigma_mm = r.number("sheet_sigma_mm", l.sheet_sigma_mm);
+  l.power = r.number("power", l.power);
+  requireRange(r, "sheet_sigma_mm", l.sheet_sigma_mm, 1e-3, 100);
+  requireRange(r, "power", l.power, 0, 1e3);
+  return l;
+}
+
+SimBoard readBoard(const Reader& r) {
+  SimBoard b;
+  try {
+    b.spec = BoardSpec::parse(r.text("spec"));
+  } catch (const std::invalid_argument& e) {
+    r.fail("spec", e.what());
+  }
+  b.margin_mm = r.number("margin_mm", b.margin_mm);
+  b.white_albedo = r.number("white_albedo", b.white_albedo);
+  b.black_albedo = r.number("black_albedo", b.black_albedo);
+  requireRange(r, "margin_mm", b.margin_mm, 0, 1e3);
+  requireRange(r, "white_albedo", b.white_albedo, 0, 1);
+  requireRange(r, "black_albedo", b.black_albedo, 0, 1);
+  return b;
+}
+
+SimObject readObject(const Reader& r) {
+  SimObject o;
+  o.name = r.text("name");
+  const std::string type = r.text("type");
+  o.T_base_object = r.pose("pose");
+  o.albedo = r.number("albedo", o.albedo);
+  requireRange(r, "albedo", o.albedo, 0, 1);
+  if (type == "plane") {
+    o.type = ObjectType::Plane;
+    const auto s = r.numbers("size_mm", 2);
+    o.size_x_mm = s[0];
+    o.size_y_mm = s[1];
+    if (!(o.size_x_mm > 0 && o.size_y_mm > 0)) r.fail("size_mm", "sizes must be positive");
+  } else if (type == "prism") {
+    o.type = ObjectType::Prism;
+    o.width_mm = r.number("width_mm");
+    o.height_mm = r.number("height_mm");
+    o.length_mm = r.number("length_mm");
+    if (!(o.width_mm > 0 && o.height_mm > 0 && o.length_mm > 0))
+      r.fail("width_mm", "prism width, height and length must be positive");
+  } else {
+    r.fail("type", "unknown object type '" + type + "' (expected plane or prism)");
+  }
+  return o;
+}
+
+DhRobot readDh(const Reader& r, const std::string& key, const std::vector<std::vector<double>>* error) {
+  const cv::FileNode n = r.node()[key];
+  if (n.empty() || !n.isSeq() || n.size() == 0) r.fail(key, "missing or not a sequence of joints");
+  std::vector<DhJoint> joints;
+  int i = 0;
+  for (const auto& row : n) {
+    Reader jr(row, r.source(), r.join(key) + "[" + std::to_string(i) + "]");
+    DhJoint j;
+    j.a_mm = jr.number("a_mm");
+    j.alpha_rad = jr.number("alpha_deg") * kDeg;
+    j.d_mm = jr.number("d_mm");
+    j.theta_offset_rad = jr.number("theta_offset_deg") * kDeg;
+    const auto lim = jr.numbers("limits_deg", 2);
+    j.min_rad = lim[0] * kDeg;
+    j.max_rad = lim[1] * kDeg;
+    if (!(j.min_rad < j.max_rad)) jr.fail("limits_deg", "minimum must be below maximum");
+    if (error) {
+      const auto& e = (*error)[static_cast<size_t>(i)];
+      j.a_mm += e[0];
+      j.alpha_rad += e[1] * kDeg;
+      j.d_mm += e[2];
+      j.theta_offset_rad += e[3] * kDeg;
+    }
+    joints.push_back(j);
+    ++i;
+  }
+  return DhRobot(joints);
+}
+
+SimRobot readRobot(const Reader& r) {
+  SimRobot s;
+  const size_t dof = r.node()["dh"].size();
+  std::vector<std::vector<double>> error(dof, std::vector<double>(4, 0.0));
+  if (r.has("dh_error")) {
+    const cv::FileNode n = r.node()["dh_error"];
+    if (!n.isSeq() || n.size() != dof)
+      r.fail("dh_error", "must list one [da_mm, dalpha_deg, dd_mm, dtheta_deg] per joint");
+    for (size_t i = 0; i < dof; ++i) {
+      Reader er(r.node(), r.source(), r.join("dh_error"));
+      std::vector<double> row;
+      for (const auto& v : n[static_cast<int>(i)]) row.push_back(static_cast<double>(v));
+      if (row.size() != 4) er.fail(std::to_string(i), "needs 4 numbers");
+      error[i] = row;
+    }
+  }
+  s.nominal = readDh(r, "dh", nullptr);
+  s.truth = readDh(r, "dh", &error);
+  s.repeatability_mm = r.number("repeatability_mm", s.repeatability_mm);
+  requireRange(r, "repeatability_mm", s.repeatability_mm, 0, 100);
+  s.convention = r.text("orientation_convention", s.convention);
+  try {
+    parseRotationConvention(s.convention);
+  } catch (const std::exception& e) {
+    r.fail("orientation_convention", e.what());
+  }
+  s.T_flange_tool = r.pose("T_flange_tool");
+  s.T_tool_board = r.pose("T_tool_board");
+  const Pose mount_error = r.has("board_mount_error") ? r.pose("board_mount_error") : Pose::Identity();
+  s.T_flange_board = s.T_flange_tool * s.T_tool_board * mount_error;
+  const auto home = r.numbers("home_joints_deg", dof);
+  s.home_joints = Eigen::Map<const Eigen::VectorXd>(home.data(), static_cast<Eigen::Index>(dof)) * kDeg;
+  if (!s.nominal.withinLimits(s.home_joints)) r.fail("home_joints_deg", "outside the joint limits");
+  return s;
+}
+
+}  // namespace
+
+Rig parseRig(const std::string& yaml, const std::string& source) {
+  cv::FileStorage fs;
+  try {
+    fs.open(yaml, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(source + ": not a valid YAML rig file (" + e.err + ")");
+  }
+  if (!fs.isOpened() || fs.root().empty() || !fs.root().isMap())
+    throw std::runtime_error(source + ": empty or not a YAML map");
+  const Reader root(fs.root(), source, "");
+  if (!root.has("format_version")) root.fail("format_version", "missing: not a Stria rig file");
+  Rig rig;
+  rig.format_version = root.integer("format_version");
+  if (rig.format_version > kRigFormatVersion)
+    root.fail("format_version", "written by a newer Stria (" + std::to_string(rig.format_version) +
+                                    " > " + std::to_string(kRigFormatVersion) + ")");
+  if (rig.format_version < 1) root.fail("format_version", "must be >= 1");
+  rig.source = source;
+  rig.name = root.text("name", "unnamed");
+  rig.camera = readCamera(root.child("camera"));
+  rig.galvo = readGalvo(root.child("galvo"));
+  rig.laser = readLaser(root.child("laser"));
+  rig.board = readBoard(root.child("board"));
+  rig.robot = readRobot(root.child("robot"));
+  const cv::FileNode objects = fs.root()["objects"];
+  if (!objects.empty()) {
+    if (!objects.isSeq()) root.fail("objects", "must be a sequence");
+    int i = 0;
+    for (const auto& o : objects) {
+      if (!o.isMap()) root.fail("objects[" + std::to_string(i) + "]", "must be a map");
+      rig.objects.push_back(readObject(Reader(o, source, "objects[" + std::to_string(i) + "]")));
+      ++i;
+    }
+  }
+  return rig;
+}
+
+Rig loadRig(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open rig file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (ss.str().empty()) throw std::runtime_error(path.string() + ": rig file is empty");
+  return parseRig(ss.str(), path.string());
+}
+
+Rig builtinPaperRig() { return parseRig(builtinPaperRigYaml(), "built-in paper rig"); }
+
+}  // namespace stria::sim
