@@ -38,6 +38,10 @@ std::string flagsText(const CalibrationFlags& f) {
 CalibrateCameraResult calibrateCameraFromImages(const CalibrateCameraOptions& o,
                                                 const Progress& progress) {
   o.check();
+  // Read an existing calibration file first: its other sections are kept, and if it is
+  // unreadable the user hears it before waiting for the solve.
+  RigCalibration calib;
+  if (o.out && fs::exists(*o.out)) calib = readCalibration(*o.out);
   CalibrateCameraResult r;
   std::vector<ViewObservation> observations;
   const size_t n = o.images.size();
@@ -99,8 +103,6 @@ CalibrateCameraResult calibrateCameraFromImages(const CalibrateCameraOptions& o,
     r.cross_validation = leaveOneOut(observations, o.board, r.image_size, o.flags);
   }
   if (o.out) {
-    RigCalibration calib;
-    if (fs::exists(*o.out)) calib = readCalibration(*o.out);  // keep the other sections
     CameraSection cam;
     cam.model = r.calibration.model;
     cam.rms_px = r.calibration.rms_px;

@@ -65,12 +65,12 @@ robot:
   # The arm's true geometry differs from the nominal table by these [da_mm, dalpha_deg, dd_mm,
   # dtheta_deg]: about 0.2 mm RMS absolute flange error over the workspace.
   dh_error:
-    - [0.08, 0.010, -0.10, 0.012]
-    - [-0.12, -0.008, 0.05, -0.010]
-    - [0.10, 0.012, -0.06, 0.008]
-    - [-0.05, -0.010, 0.12, -0.012]
-    - [0.06, 0.008, -0.04, 0.010]
-    - [-0.04, -0.006, 0.08, -0.008]
+    - [0.0440, 0.0055, -0.0550, 0.0066]
+    - [-0.0660, -0.0044, 0.0275, -0.0055]
+    - [0.0550, 0.0066, -0.0330, 0.0044]
+    - [-0.0275, -0.0055, 0.0660, -0.0066]
+    - [0.0330, 0.0044, -0.0220, 0.0055]
+    - [-0.0220, -0.0033, 0.0440, -0.0044]
   home_joints_deg: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
   # A 150 mm pointer tool along the flange axis; the board on a bracket beside it, its face
   # (the -z side of the board frame) towards the flange's -z, i.e. up when the tool points down.
