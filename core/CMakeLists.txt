@@ -21,6 +21,8 @@ endfunction()
 stria_module(geometry DEPS Eigen3::Eigen opencv_core)
 stria_module(camera DEPS stria_geometry opencv_imgproc opencv_calib3d opencv_features2d)
 stria_module(robot DEPS stria_geometry)
+stria_module(stripe DEPS stria_geometry opencv_core opencv_imgproc)
+stria_module(galvo DEPS stria_camera stria_geometry Ceres::ceres)
 stria_module(io DEPS stria_camera stria_geometry opencv_imgcodecs nlohmann_json::nlohmann_json)
 stria_module(sim DEPS stria_camera stria_robot stria_geometry stria_io opencv_imgcodecs)
 # The shipped rig files are compiled into stria_sim so `stria demo` works from anywhere.
@@ -29,8 +31,10 @@ file(READ "${CMAKE_SOURCE_DIR}/resources/rigs/paper.yaml" STRIA_PAPER_RIG_YAML)
 configure_file(sim/builtin_rigs.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_rigs.cpp" @ONLY)
 target_sources(stria_sim PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_rigs.cpp")
 
-stria_module(ops DEPS stria_io stria_camera stria_robot stria_geometry stria_sim Ceres::ceres)
+stria_module(scan DEPS stria_galvo stria_stripe stria_camera stria_geometry)
+stria_module(ops DEPS stria_io stria_scan stria_galvo stria_stripe stria_camera stria_robot
+             stria_geometry stria_sim Ceres::ceres)
 
 add_library(stria_core INTERFACE)
-target_link_libraries(stria_core INTERFACE stria_ops stria_sim stria_io stria_camera stria_robot
-                      stria_geometry)
+target_link_libraries(stria_core INTERFACE stria_ops stria_sim stria_io stria_scan stria_galvo
+                      stria_stripe stria_camera stria_robot stria_geometry)

@@ -115,22 +115,25 @@ std::string BoardSpec::toString() const {
   out.imbue(std::locale::classic());
   out.precision(std::numeric_limits<double>::max_digits10);
   out << boardTypeName(type) << ':' << cols << 'x' << rows << ':';
-  // Shortest representation that round-trips: try increasing precision.
-  for (int p = 1; p <= std::numeric_limits<double>::max_digits10; ++p) {
-    std::ostringstream s;
-    s.imbue(std::locale::classic());
-    s.precision(p);
-    s << spacing_mm;
-    double back = 0;
-    std::istringstream in(s.str());
+  // Shortest fixed-point representation that round-trips ("25", "37.5", "0.30000000000000004").
+  auto roundTrips = [&](const std::string& text) {
+    std::istringstream in(text);
     in.imbue(std::locale::classic());
+    double back = 0;
     in >> back;
-    if (back == spacing_mm) {
-      out << s.str();
-      return out.str();
+    return !in.fail() && back == spacing_mm;
+  };
+  if (std::abs(spacing_mm) < 1e15) {
+    for (int decimals = 0; decimals <= 20; ++decimals) {
+      std::ostringstream s;
+      s.imbue(std::locale::classic());
+      s << std::fixed;
+      s.precision(decimals);
+      s << spacing_mm;
+      if (roundTrips(s.str())) return out.str() + s.str();
     }
   }
-  out << spacing_mm;
+  out << spacing_mm;  // general notation with max_digits10 always round-trips
   return out.str();
 }
 

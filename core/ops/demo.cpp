@@ -65,7 +65,7 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   cal.board = BoardSpec::parse(info.board);
   for (const auto& v : listCaptureViews(r.session_dir / session_files::kCameraDir))
     cal.images.push_back(v.image);
-  cal.cross_validate = true;
+  cal.cross_validate = o.cross_validate;
   cal.out = r.calibration_file;
   const CalibrateCameraResult cr = calibrateCameraFromImages(cal, scaled(progress, 0.6, 1.0));
   r.calibrate_seconds = seconds(t0);

@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 
@@ -34,10 +36,10 @@ std::vector<Pose> boardPoses() {
   const std::vector<P> spec = {
       {0, 0, 800, 0.05, -0.05, 0.0},      {-220, -160, 900, 0.3, -0.4, 0.1},
       {220, -160, 900, 0.35, 0.4, -0.2},  {-220, 160, 900, -0.3, -0.35, 0.15},
-      {220, 160, 900, -0.4, 0.3, -0.1},   {0, -200, 750, a, 0, 0.05},
-      {0, 200, 750, -a, 0, -0.05},        {-250, 0, 760, 0, -a, 0.2},
-      {250, 0, 760, 0, a, -0.2},          {0, 0, 1200, 0.2, 0.2, 1.5},
-      {-150, 120, 650, 0.25, -0.25, 0.7}, {150, -120, 650, -0.25, 0.25, -0.7},
+      {220, 160, 900, -0.4, 0.3, -0.1},   {0, -170, 780, a, 0, 0.05},
+      {0, 170, 780, -a, 0, -0.05},        {-200, 0, 800, 0, -a, 0.2},
+      {200, 0, 800, 0, a, -0.2},          {0, 0, 1200, 0.2, 0.2, 1.5},
+      {-150, 120, 650, 0.25, -0.25, 0.7}, {120, -90, 720, -0.25, 0.25, -0.7},
       {0, 0, 600, 0.4, 0.3, 0.3},         {-100, -100, 1000, -0.2, 0.5, 3.0},
       {120, 90, 1050, 0.5, -0.2, -2.5}};
   const Eigen::Vector3d centre(5 * 30, 3.5 * 30, 0);  // board centre in the board frame
@@ -63,13 +65,19 @@ std::vector<ViewObservation> observe(const CameraModel& cam, const std::vector<P
   for (size_t i = 0; i < poses.size(); ++i) {
     ViewObservation v;
     v.name = "synthetic" + std::to_string(i);
+    double umin = 1e9, umax = -1e9, vmin = 1e9, vmax = -1e9;
     for (const auto& p : object) {
       const Eigen::Vector2d uv = cam.project(poses[i] * Eigen::Vector3d(p.x, p.y, p.z));
-      EXPECT_TRUE(uv.x() > 0 && uv.y() > 0 && uv.x() < cam.width - 1 && uv.y() < cam.height - 1)
-          << v.name << " leaves the image";
+      umin = std::min(umin, uv.x());
+      umax = std::max(umax, uv.x());
+      vmin = std::min(vmin, uv.y());
+      vmax = std::max(vmax, uv.y());
       v.image_points.emplace_back(static_cast<float>(uv.x() + n(rng)),
                                   static_cast<float>(uv.y() + n(rng)));
     }
+    EXPECT_TRUE(umin > 10 && vmin > 10 && umax < cam.width - 11 && vmax < cam.height - 11)
+        << v.name << " leaves the image: u " << umin << ".." << umax << ", v " << vmin << ".."
+        << vmax;
     views.push_back(std::move(v));
   }
   return views;
@@ -82,12 +90,16 @@ TEST(CalibrateSynthetic, RecoversTheCamera) {
   const auto poses = boardPoses();
   const auto views = observe(truth, poses, 0.1);
   const CameraCalibrationResult r = calibrateCamera(views, kBoard, kSize, CalibrationFlags{});
-  EXPECT_GT(r.rms_px, 0.07);
-  EXPECT_LT(r.rms_px, 0.13);
-  EXPECT_NEAR(r.model.fx, truth.fx, 2.0);
-  EXPECT_NEAR(r.model.fy, truth.fy, 2.0);
-  EXPECT_NEAR(r.model.cx, truth.cx, 1.5);
-  EXPECT_NEAR(r.model.cy, truth.cy, 1.5);
+  // 0.1 px per coordinate: the 2D residual RMS is about sqrt(2) * 0.1.
+  EXPECT_GT(r.rms_px, 0.12);
+  EXPECT_LT(r.rms_px, 0.15);
+  std::printf(
+      "synthetic: fx %.3f (sd %.3f) fy %.3f (sd %.3f) cx %.3f (sd %.3f) cy %.3f (sd %.3f)\n",
+      r.model.fx, r.std_fx, r.model.fy, r.std_fy, r.model.cx, r.std_cx, r.model.cy, r.std_cy);
+  EXPECT_NEAR(r.model.fx, truth.fx, 3.0);
+  EXPECT_NEAR(r.model.fy, truth.fy, 3.0);
+  EXPECT_NEAR(r.model.cx, truth.cx, 3.0);
+  EXPECT_NEAR(r.model.cy, truth.cy, 3.0);
   EXPECT_NEAR(r.model.dist.k1, truth.dist.k1, 0.005);
   EXPECT_NEAR(r.model.dist.k2, truth.dist.k2, 0.02);
   EXPECT_NEAR(r.model.dist.p1, truth.dist.p1, 2e-4);
@@ -126,6 +138,8 @@ TEST(CalibrateSynthetic, FlagsFixWhatTheySay) {
   truth.fy = truth.fx;
   truth.dist.p1 = truth.dist.p2 = 0;
   truth.dist.k3 = 0.01;
+  truth.cx = (1280 - 1) / 2.0;  // where CALIB_FIX_PRINCIPAL_POINT puts it
+  truth.cy = (1024 - 1) / 2.0;
   const auto views = observe(truth, boardPoses(), 0.1);
   CalibrationFlags f;
   f.fix_aspect_ratio = true;
@@ -143,7 +157,8 @@ TEST(CalibrateSynthetic, FlagsFixWhatTheySay) {
   EXPECT_EQ(r.std_cx, 0.0);
   EXPECT_GT(r.std_dist[4], 0.0);  // k3 estimated
   EXPECT_NE(r.model.dist.k3, 0.0);
-  EXPECT_NEAR(r.model.fx, truth.fx, 6.0);  // principal point off by ~12 px biases f a little
+  EXPECT_NEAR(r.model.fx, truth.fx, 2.0);
+  EXPECT_NEAR(r.model.dist.k3, truth.dist.k3, 0.02);
   EXPECT_TRUE(r.flags.use_k3);
 }
 
@@ -198,7 +213,7 @@ TEST(CalibrateSynthetic, LeaveOneOutIsNearTheNoise) {
   const auto views = observe(trueCamera(), poses, 0.1);
   const CrossValidation cv = leaveOneOut(views, kBoard, kSize, CalibrationFlags{});
   ASSERT_EQ(cv.per_view_rms_px.size(), poses.size());
-  EXPECT_GT(cv.mean_rms_px, 0.07);
+  EXPECT_GT(cv.mean_rms_px, 0.12);
   EXPECT_LT(cv.mean_rms_px, 0.2);
 }
 

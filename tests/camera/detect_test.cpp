@@ -30,6 +30,18 @@ double worstError(const std::vector<cv::Point2f>& found, const std::vector<cv::P
   return std::min(direct, flipped);
 }
 
+double rmsError(const std::vector<cv::Point2f>& found, const std::vector<cv::Point2f>& truth) {
+  bool reversed = false;
+  worstError(found, truth, &reversed);
+  double sum = 0;
+  const size_t n = truth.size();
+  for (size_t k = 0; k < n; ++k) {
+    const cv::Point2f e = found[k] - truth[reversed ? n - 1 - k : k];
+    sum += e.dot(e);
+  }
+  return std::sqrt(sum / static_cast<double>(n));
+}
+
 const cv::Size kImage(800, 600);
 
 test::RenderedBoard tiltedChessboard() {
@@ -48,7 +60,11 @@ TEST(DetectBoard, ChessboardSubPixelWithEveryDetector) {
     ASSERT_TRUE(d.found) << static_cast<int>(det);
     EXPECT_EQ(d.method, det == ChessboardDetector::Classic ? "classic" : "sb");
     ASSERT_EQ(d.points.size(), 54u);
-    EXPECT_LT(worstError(d.points, r.truth), 0.15) << d.method;
+    // Classic + cornerSubPix is near-exact on this clean synthetic edge model; SB's corners
+    // scatter by ~0.1 px here (it is fitted for robustness on real blur), so its bound is looser.
+    const bool classic = d.method == "classic";
+    EXPECT_LT(worstError(d.points, r.truth), classic ? 0.1 : 0.3) << d.method;
+    EXPECT_LT(rmsError(d.points, r.truth), classic ? 0.05 : 0.15) << d.method;
   }
 }
 
@@ -78,7 +94,10 @@ TEST(DetectBoard, SixteenBitAndColourImages) {
   r.image.convertTo(img16, CV_16U, 4095.0 / 255.0);
   const Detection d16 = detectBoard(img16, board);
   ASSERT_TRUE(d16.found);
-  EXPECT_LT(worstError(d16.points, r.truth), 0.15);
+  EXPECT_LT(worstError(d16.points, r.truth), 0.3);
+  const Detection c16 = detectBoard(img16, board, ChessboardDetector::Classic);
+  ASSERT_TRUE(c16.found);
+  EXPECT_LT(worstError(c16.points, r.truth), 0.1);
 
   cv::Mat bgr16;
   cv::cvtColor(img16, bgr16, cv::COLOR_GRAY2BGR);
@@ -133,12 +152,12 @@ TEST(DetectBoard, SymmetricCircleGrid) {
 }
 
 TEST(DetectBoard, LargeCircles) {
-  // Circles of ~28000 px^2 each, far above SimpleBlobDetector's default maxArea (5000).
-  const BoardSpec board = BoardSpec::parse("circles:3x3:100");
-  const int spacing = 260;
-  const cv::Size image(1024, 1024);
-  const cv::Matx33d H = placement(cv::Size(4 * spacing, 4 * spacing), image, 1.0, 0.1, 0);
-  const test::RenderedBoard r = renderCircles(3, 3, false, spacing, 95, H, image);
+  // Circles of ~20000 px^2 each, far above SimpleBlobDetector's default maxArea (5000).
+  const BoardSpec board = BoardSpec::parse("circles:4x3:100");
+  const int spacing = 240;
+  const cv::Size image(1280, 1024);
+  const cv::Matx33d H = placement(cv::Size(5 * spacing, 4 * spacing), image, 0.95, 0.1, 0);
+  const test::RenderedBoard r = renderCircles(4, 3, false, spacing, 80, H, image);
   const Detection d = detectBoard(r.image, board);
   ASSERT_TRUE(d.found);
   EXPECT_LT(worstError(d.points, r.truth), 0.5);

@@ -1,0 +1,54 @@
+// The foundation's accuracy targets on the virtual rig, from rendered images only.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/ops/demo.h"
+#include "support/test_support.h"
+
+namespace stria::ops {
+namespace {
+
+TEST(DemoAccuracy, CameraOnPaperRigWithDefaultNoise) {
+  test::TempDir tmp;
+  DemoOptions o;
+  o.rig = sim::builtinPaperRig();
+  o.camera_views = 20;
+  o.seed = 1;
+  o.work_dir = tmp / "demo";
+  const DemoResult r = runDemo(o);
+  const CameraAccuracy& a = r.camera;
+  std::printf("fx %+.4f%% fy %+.4f%% cx %+.3f px cy %+.3f px rms %.4f px loo %.4f px\n",
+              a.fx_error_pct, a.fy_error_pct, a.cx_error_px, a.cy_error_px, a.rms_px, a.loo_rms_px);
+  EXPECT_EQ(a.views_used, 20);
+  EXPECT_LE(std::abs(a.fx_error_pct), 0.1);
+  EXPECT_LE(std::abs(a.fy_error_pct), 0.1);
+  EXPECT_LE(std::abs(a.cx_error_px), 0.5);
+  EXPECT_LE(std::abs(a.cy_error_px), 0.5);
+  EXPECT_LT(a.rms_px, 0.2);
+  // The images and the calibration are on disk for a re-solve.
+  EXPECT_TRUE(std::filesystem::exists(r.calibration_file));
+  EXPECT_TRUE(std::filesystem::exists(r.session_dir / "camera" / "view_019.png"));
+  EXPECT_TRUE(std::filesystem::exists(r.session_dir / "camera" / "view_019.yaml"));
+}
+
+TEST(DemoAccuracy, SeveralSeedsStayWithinTargets) {
+  // One lucky seed proves little: three more, 20 views each.
+  for (uint64_t seed : {2, 3, 4}) {
+    test::TempDir tmp;
+    DemoOptions o;
+    o.rig = sim::builtinPaperRig();
+    o.seed = seed;
+    o.cross_validate = false;
+    o.work_dir = tmp / "demo";
+    const CameraAccuracy a = runDemo(o).camera;
+    std::printf("seed %llu: fx %+.4f%% cx %+.3f cy %+.3f px\n", static_cast<unsigned long long>(seed),
+                a.fx_error_pct, a.cx_error_px, a.cy_error_px);
+    EXPECT_LE(std::abs(a.fx_error_pct), 0.1) << "seed " << seed;
+    EXPECT_LE(std::abs(a.cx_error_px), 0.5) << "seed " << seed;
+    EXPECT_LE(std::abs(a.cy_error_px), 0.5) << "seed " << seed;
+  }
+}
+
+}  // namespace
+}  // namespace stria::ops
