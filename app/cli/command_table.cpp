@@ -19,19 +19,26 @@ const std::vector<Command>& commands() {
        "               camera {true, estimated, rms_px, loo_rms_px, views_used, errors}\n",
        runDemo},
       {"simulate", "render a session folder (images, robot poses, ground truth) from a rig",
-       "usage: stria simulate --out DIR [--rig RIG.yaml] [--seed N] [--views N] [--no-noise]\n"
-       "                      [--json]\n"
+       "usage: stria simulate --out DIR [--rig RIG.yaml] [--seed N] [--views N]\n"
+       "                      [--galvo-poses N] [--galvo-voltages N] [--scan-steps N]\n"
+       "                      [--no-noise] [--json]\n"
        "\n"
-       "Writes a session folder (docs/session-layout.md): camera/view_NNN.png with the board\n"
-       "held by the robot at varied poses, camera/view_NNN.yaml with the flange pose as the\n"
-       "controller reports it, session.yaml, and ground_truth.yaml (for tests and reports).\n"
+       "Writes a session folder (docs/session-layout.md) as the real cell would be captured:\n"
+       "camera/view_NNN.png with the board held by the robot at varied poses and\n"
+       "camera/view_NNN.yaml with the flange pose as the controller reports it; galvo/pose_NNN/\n"
+       "with a laser-off image and one laser-on image per voltage; scan/scan_000/ with a sweep\n"
+       "of the rig's objects; session.yaml; and ground_truth.yaml (for tests and reports).\n"
        "\n"
-       "  --out DIR    new or empty folder for the session\n"
-       "  --rig FILE   rig file; default the built-in paper rig\n"
-       "  --seed N     random seed (default 1)\n"
-       "  --views N    camera-calibration views (default 20, 3..500)\n"
-       "  --no-noise   no sensor noise and no robot repeatability (blur stays)\n"
-       "  --json       print {session, camera_views, seconds, rig, seed}\n",
+       "  --out DIR            new or empty folder for the session\n"
+       "  --rig FILE           rig file; default the built-in paper rig\n"
+       "  --seed N             random seed (default 1); same seed, same images\n"
+       "  --views N            camera-calibration views (default 20; 0 skips)\n"
+       "  --galvo-poses N      board poses of the galvo set (default 4; 0 skips)\n"
+       "  --galvo-voltages N   voltages per board pose, over the rig's range (default 11)\n"
+       "  --scan-steps N       frames of the scan sweep (default 400; 0 skips)\n"
+       "  --no-noise           no sensor noise, robot repeatability or galvo jitter (blur stays)\n"
+       "  --json               print {session, camera_views, galvo_images, scan_frames, seconds,\n"
+       "                       rig, seed}\n",
        runSimulate},
       {"calibrate camera", "calibrate camera intrinsics from board images",
        "usage: stria calibrate camera --board SPEC --images FILE... --out CALIB.yaml\n"

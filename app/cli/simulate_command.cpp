@@ -12,6 +12,9 @@ int runSimulate(Args& args) {
   o.out_dir = args.required("--out");
   o.seed = static_cast<uint64_t>(args.integer("--seed", 1));
   o.camera_views = static_cast<int>(args.integer("--views", 20));
+  o.galvo_poses = static_cast<int>(args.integer("--galvo-poses", 4));
+  o.galvo_voltages = static_cast<int>(args.integer("--galvo-voltages", 11));
+  o.scan_steps = static_cast<int>(args.integer("--scan-steps", 400));
   o.noise = !args.flag("--no-noise");
   const bool json = args.flag("--json");
   args.finish();
@@ -19,13 +22,17 @@ int runSimulate(Args& args) {
   if (json) {
     printJson({{"session", r.session_dir.string()},
                {"camera_views", r.camera_views},
+               {"galvo_images", r.galvo_images},
+               {"scan_frames", r.scan_frames},
                {"seconds", r.seconds},
                {"rig", o.rig.name},
                {"seed", o.seed}});
   } else {
-    std::printf("wrote session %s: %d camera views from rig '%s' (seed %llu) in %.1f s\n",
-                r.session_dir.c_str(), r.camera_views, o.rig.name.c_str(),
-                static_cast<unsigned long long>(o.seed), r.seconds);
+    std::printf(
+        "wrote session %s from rig '%s' (seed %llu) in %.1f s:\n  %d camera views, %d galvo "
+        "images (%d board poses x %d voltages + laser-off), %d scan frames\n",
+        r.session_dir.c_str(), o.rig.name.c_str(), static_cast<unsigned long long>(o.seed),
+        r.seconds, r.camera_views, r.galvo_images, o.galvo_poses, o.galvo_voltages, r.scan_frames);
   }
   return 0;
 }

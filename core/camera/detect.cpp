@@ -66,13 +66,30 @@ bool detectCircles(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::
   params.minInertiaRatio = 0.05f;  // strongly foreshortened circles are thin ellipses
   params.filterByConvexity = true;
   params.minConvexity = 0.8f;
-  const cv::Ptr<cv::FeatureDetector> blobs = cv::SimpleBlobDetector::create(params);
+  std::vector<cv::KeyPoint> blobs;
+  cv::SimpleBlobDetector::create(params)->detect(gray, blobs);
+  const size_t n = static_cast<size_t>(board.pointCount());
+  if (blobs.size() < n) return false;
+  // OpenCV's grid search grows about cubically with the number of candidates (minutes for a
+  // few thousand blobs of a textured or noisy image), so keep only the largest candidates:
+  // the board's circles are normally the biggest blobs in a calibration image.
+  const size_t cap = std::max(3 * n, n + 150);
+  if (blobs.size() > cap) {
+    std::stable_sort(blobs.begin(), blobs.end(),
+                     [](const cv::KeyPoint& a, const cv::KeyPoint& b) { return a.size > b.size; });
+    blobs.resize(cap);
+  }
+  std::vector<cv::Point2f> centres;
+  centres.reserve(blobs.size());
+  for (const auto& k : blobs) centres.push_back(k.pt);
   const int base = board.type == BoardType::AsymmetricCircles ? cv::CALIB_CB_ASYMMETRIC_GRID
                                                               : cv::CALIB_CB_SYMMETRIC_GRID;
-  if (cv::findCirclesGrid(gray, board.patternSize(), *pts, base, blobs)) return true;
+  // With no blob detector, findCirclesGrid takes the candidate centres in place of an image.
+  const cv::Ptr<cv::FeatureDetector> none;
+  if (cv::findCirclesGrid(centres, board.patternSize(), *pts, base, none)) return true;
   pts->clear();
-  return cv::findCirclesGrid(gray, board.patternSize(), *pts, base | cv::CALIB_CB_CLUSTERING,
-                             blobs);
+  return cv::findCirclesGrid(centres, board.patternSize(), *pts, base | cv::CALIB_CB_CLUSTERING,
+                             none);
 }
 
 }  // namespace

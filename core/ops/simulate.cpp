@@ -1,16 +1,14 @@
 #include "core/ops/simulate.h"
 
 #include <chrono>
-#include <cmath>
 #include <stdexcept>
 
-#include "core/io/atomic_write.h"
 #include "core/io/calibration_file.h"
 #include "core/io/session.h"
+#include "core/sim/capture.h"
 #include "core/sim/ground_truth.h"
 #include "core/sim/renderer.h"
 #include "core/sim/robot_sim.h"
-#include "core/sim/view_plan.h"
 #include "stria/version.h"
 
 namespace stria::ops {
@@ -18,9 +16,17 @@ namespace fs = std::filesystem;
 
 void SimulateOptions::check() const {
   if (out_dir.empty()) throw std::invalid_argument("simulate: --out is required");
-  if (camera_views < 3 || camera_views > 500)
-    throw std::invalid_argument("simulate: --views must be between 3 and 500 (got " +
-                                std::to_string(camera_views) + ")");
+  auto range = [](const char* flag, int v, int lo, int hi) {
+    if (v != 0 && (v < lo || v > hi))
+      throw std::invalid_argument(std::string("simulate: ") + flag + " must be 0 or between " +
+                                  std::to_string(lo) + " and " + std::to_string(hi) + " (got " +
+                                  std::to_string(v) + ")");
+  };
+  range("--views", camera_views, 3, 500);
+  range("--galvo-poses", galvo_poses, 2, 50);
+  range("--scan-steps", scan_steps, 2, 10000);
+  if (galvo_poses != 0 && (galvo_voltages < 2 || galvo_voltages > 1000))
+    throw std::invalid_argument("simulate: --galvo-voltages must be between 2 and 1000");
   if (fs::exists(out_dir) && !fs::is_directory(out_dir))
     throw std::invalid_argument("simulate: --out '" + out_dir.string() + "' is a file");
   if (fs::exists(out_dir / session_files::kInfo))
@@ -28,17 +34,18 @@ void SimulateOptions::check() const {
                                 "' already holds a session; choose an empty folder");
 }
 
-static std::vector<double> toDegrees(const Eigen::VectorXd& q) {
-  std::vector<double> out;
-  for (Eigen::Index i = 0; i < q.size(); ++i) out.push_back(q[i] * 180.0 / M_PI);
-  return out;
+namespace {
+Progress scaled(const Progress& p, double from, double to) {
+  if (!p) return {};
+  return [=](double f, std::string_view what) { return p(from + (to - from) * f, what); };
 }
+}  // namespace
 
 SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
   o.check();
   const auto start = std::chrono::steady_clock::now();
   const sim::Rig& rig = o.rig;
-  fs::create_directories(o.out_dir / session_files::kCameraDir);
+  fs::create_directories(o.out_dir);
 
   SessionInfo info;
   info.software_version = kVersion;
@@ -58,55 +65,39 @@ SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
   truth.T_base_cam = rig.camera.T_base_cam;
   truth.T_flange_board = rig.robot.T_flange_board;
   truth.T_flange_tool = rig.robot.T_flange_tool;
+  truth.T_cam_galvo = rig.galvo.T_cam_galvo;
 
-  reportProgress(progress, 0.0, "planning board views");
+  reportProgress(progress, 0.0, "preparing the virtual camera");
+  const sim::Renderer renderer(rig.camera);
   sim::RobotSim robot(rig.robot, o.seed * 7919 + 11);
   robot.setRepeatabilityEnabled(o.noise);
-  const Pose T_cam_base = rig.camera.T_base_cam.inverse();
-  const Pose T_board_flange = rig.robot.T_flange_board.inverse();
-  const auto outline = sim::boardOutline(rig.board);
-  auto reachable = [&](const Pose& T_cam_board) {
-    // The board must stay above the table (base z = 0) and the robot must reach it.
-    for (const auto& p : outline)
-      if ((rig.camera.T_base_cam * T_cam_board * p).z() < 20) return false;
-    const Pose target = rig.camera.T_base_cam * T_cam_board * T_board_flange;
-    return rig.robot.truth.inverse(target, robot.state().joints).has_value();
-  };
-  sim::BoardViewPlanOptions plan;
-  plan.views = o.camera_views;
-  plan.seed = o.seed;
-  // Between ~650 mm and just above the table, which lies ~900 mm from the camera.
-  plan.min_distance_mm = 650;
-  plan.max_distance_mm = 880;
-  const auto planned = sim::planBoardViews(rig, plan, reachable);
-
-  const sim::Renderer renderer(rig.camera);
-  for (int k = 0; k < o.camera_views; ++k) {
-    const std::string name = viewName("view", k);
-    reportProgress(progress, static_cast<double>(k) / o.camera_views, "rendering " + name);
-    const Pose target = rig.camera.T_base_cam * planned[k] * T_board_flange;
-    const auto state = robot.placeTrueFlange(target);
-    if (!state) throw std::runtime_error("simulate: robot cannot reach " + name);
-    // The board is where the real (perturbed) flange put it, not where it was planned.
-    const Pose T_cam_board = T_cam_base * state->T_base_flange_true * rig.robot.T_flange_board;
-    sim::Scene scene;
-    scene.surfaces.push_back(sim::boardSurface(rig.board, T_cam_board));
-    for (const auto& obj : rig.objects) sim::addObjectSurfaces(obj, T_cam_base, scene);
-    const cv::Mat image = renderer.render(scene, o.seed * 1000003 + k, nullptr, o.noise);
-    // Image and pose reach the disk before anything else happens.
-    writeImageAtomic(o.out_dir / session_files::kCameraDir / (name + ".png"), image);
-    RobotPoseRecord pose;
-    pose.convention = rig.robot.convention;
-    pose.T_base_flange = state->T_base_flange_reported;
-    pose.joints_deg = toDegrees(state->joints);
-    writeRobotPose(o.out_dir / session_files::kCameraDir / (name + ".yaml"), pose);
-    truth.camera_views.push_back({name, T_cam_board, state->T_base_flange_true});
-    sim::writeGroundTruth(o.out_dir / session_files::kGroundTruth, truth);
-  }
-  reportProgress(progress, 1.0, "done");
+  sim::CaptureContext ctx{rig, renderer, robot, truth, o.out_dir, o.seed, o.noise};
+  // Rough shares of the time, for the progress bar.
+  const double w_cam = o.camera_views * 0.4, w_galvo = o.galvo_poses * (0.4 + 0.08 * o.galvo_voltages),
+               w_scan = o.scan_steps * 0.08, total = w_cam + w_galvo + w_scan + 1e-9;
   SimulateResult r;
+  if (o.camera_views > 0) {
+    sim::captureCameraViews(ctx, o.camera_views, scaled(progress, 0, w_cam / total));
+    r.camera_views = o.camera_views;
+  }
+  if (o.galvo_poses > 0) {
+    sim::GalvoCapturePlan plan;
+    plan.poses = o.galvo_poses;
+    plan.voltages = o.galvo_voltages;
+    sim::captureGalvoSet(ctx, plan, scaled(progress, w_cam / total, (w_cam + w_galvo) / total));
+    r.galvo_images = o.galvo_poses * (o.galvo_voltages + 1);
+  }
+  if (o.scan_steps > 0) {
+    sim::ScanPlan plan;
+    plan.from_volts = rig.galvo.voltage_min;
+    plan.to_volts = rig.galvo.voltage_max;
+    plan.steps = o.scan_steps;
+    sim::captureScan(ctx, plan, scaled(progress, (w_cam + w_galvo) / total, 1.0));
+    r.scan_frames = o.scan_steps;
+  }
+  sim::writeGroundTruth(o.out_dir / session_files::kGroundTruth, truth);
+  reportProgress(progress, 1.0, "done");
   r.session_dir = o.out_dir;
-  r.camera_views = o.camera_views;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

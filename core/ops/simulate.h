@@ -1,6 +1,8 @@
 #pragma once
-// `stria simulate`: renders a session folder from the virtual rig: camera-calibration views with
-// the robot holding the board (image + reported flange pose per view), plus ground_truth.yaml.
+// `stria simulate`: renders a session folder from the virtual rig as an engineer would capture
+// it with the real cell: camera-calibration views (the robot holding the board), the galvo
+// calibration set (laser-off + laser-on images per board pose), a scan sweep of the rig's
+// objects, and ground_truth.yaml beside them.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -14,14 +16,19 @@ struct SimulateOptions {
   sim::Rig rig;
   std::filesystem::path out_dir;
   uint64_t seed = 1;
-  int camera_views = 20;
-  bool noise = true;  // false: no sensor noise and no robot repeatability (blur stays)
+  int camera_views = 20;    // 0 skips the camera set
+  int galvo_poses = 4;      // 0 skips the galvo set
+  int galvo_voltages = 11;
+  int scan_steps = 400;     // 0 skips the scan
+  bool noise = true;  // false: no sensor noise, robot repeatability or galvo jitter (blur stays)
   void check() const;
 };
 
 struct SimulateResult {
   std::filesystem::path session_dir;
   int camera_views = 0;
+  int galvo_images = 0;
+  int scan_frames = 0;
   double seconds = 0;
 };
 

@@ -41,12 +41,32 @@ void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& t) {
     f << "T_base_cam" << flat(t.T_base_cam);
     f << "T_flange_board" << flat(t.T_flange_board);
     f << "T_flange_tool" << flat(t.T_flange_tool);
+    f << "T_cam_galvo" << flat(t.T_cam_galvo);
     f << "camera_views" << "[";
     for (const auto& v : t.camera_views) {
       f << "{";
       writeYamlString(f, "name", v.name);
       f << "T_cam_board" << flat(v.T_cam_board);
       f << "T_base_flange" << flat(v.T_base_flange);
+      f << "}";
+    }
+    f << "]";
+    f << "galvo_poses" << "[";
+    for (const auto& g : t.galvo_poses) {
+      f << "{";
+      writeYamlString(f, "name", g.name);
+      f << "T_cam_board" << flat(g.T_cam_board);
+      f << "voltages" << g.voltages;
+      f << "mirror_angles_rad" << g.mirror_angles_rad;
+      f << "}";
+    }
+    f << "]";
+    f << "scans" << "[";
+    for (const auto& sc : t.scans) {
+      f << "{";
+      writeYamlString(f, "name", sc.name);
+      f << "voltages" << sc.voltages;
+      f << "mirror_angles_rad" << sc.mirror_angles_rad;
       f << "}";
     }
     f << "]";
@@ -73,12 +93,31 @@ GroundTruth readGroundTruth(const std::filesystem::path& file) {
   t.T_base_cam = readPose(m, "T_base_cam");
   t.T_flange_board = readPose(m, "T_flange_board");
   t.T_flange_tool = readPose(m, "T_flange_tool");
-  const cv::FileNode views = m.raw("camera_views");
+  if (m.has("T_cam_galvo")) t.T_cam_galvo = readPose(m, "T_cam_galvo");
   int i = 0;
-  for (const auto& node : views) {
+  for (const auto& node : m.raw("camera_views")) {
     const YamlMap v(node, file, "camera_views[" + std::to_string(i++) + "]");
     t.camera_views.push_back({v.getString("name"), readPose(v, "T_cam_board"),
                               readPose(v, "T_base_flange")});
+  }
+  i = 0;
+  for (const auto& node : m.raw("galvo_poses")) {
+    const YamlMap v(node, file, "galvo_poses[" + std::to_string(i++) + "]");
+    GroundTruthGalvoPose g;
+    g.name = v.getString("name");
+    g.T_cam_board = readPose(v, "T_cam_board");
+    if (v.has("voltages")) g.voltages = v.getReals("voltages");
+    if (v.has("mirror_angles_rad")) g.mirror_angles_rad = v.getReals("mirror_angles_rad");
+    t.galvo_poses.push_back(std::move(g));
+  }
+  i = 0;
+  for (const auto& node : m.raw("scans")) {
+    const YamlMap v(node, file, "scans[" + std::to_string(i++) + "]");
+    GroundTruthScan sc;
+    sc.name = v.getString("name");
+    if (v.has("voltages")) sc.voltages = v.getReals("voltages");
+    if (v.has("mirror_angles_rad")) sc.mirror_angles_rad = v.getReals("mirror_angles_rad");
+    t.scans.push_back(std::move(sc));
   }
   return t;
 }

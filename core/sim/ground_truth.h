@@ -16,6 +16,20 @@ struct GroundTruthView {
   Pose T_base_flange = Pose::Identity();  // true flange pose (not what the controller reported)
 };
 
+// One board pose of the galvo capture set, with the true mirror angle of every laser image.
+struct GroundTruthGalvoPose {
+  std::string name;
+  Pose T_cam_board = Pose::Identity();
+  std::vector<double> voltages;
+  std::vector<double> mirror_angles_rad;  // including jitter
+};
+
+struct GroundTruthScan {
+  std::string name;
+  std::vector<double> voltages;
+  std::vector<double> mirror_angles_rad;
+};
+
 struct GroundTruth {
   int format_version = 1;
   std::string rig;
@@ -24,7 +38,10 @@ struct GroundTruth {
   Pose T_base_cam = Pose::Identity();
   Pose T_flange_board = Pose::Identity();
   Pose T_flange_tool = Pose::Identity();
+  Pose T_cam_galvo = Pose::Identity();
   std::vector<GroundTruthView> camera_views;
+  std::vector<GroundTruthGalvoPose> galvo_poses;
+  std::vector<GroundTruthScan> scans;
 };
 
 void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& truth);

@@ -11,6 +11,8 @@ namespace stria::sim {
 namespace {
 
 constexpr double kBackgroundRadiance = 0.02;
+// Samples per pixel side for the laser term on pixels inside one surface region.
+constexpr int kLaserSamples = 4;
 
 // A surface with everything the inner loop needs precomputed.
 struct PreparedSurface {
@@ -85,24 +87,55 @@ Hit nearestHit(const std::vector<PreparedSurface>& surfaces, const Eigen::Vector
   return best;
 }
 
-double shade(const std::vector<PreparedSurface>& surfaces, const Hit& hit,
-             const Eigen::Vector3d& ray, double ambient, const LaserSheet* laser) {
+// True when another surface lies between the hit point and the laser's (virtual) source.
+bool shadowed(const std::vector<PreparedSurface>& surfaces, const Hit& hit,
+              const Eigen::Vector3d& source) {
+  const Eigen::Vector3d dir = source - hit.point;
+  const double length = dir.norm();
+  const Eigen::Vector3d u = dir / length;
+  for (size_t i = 0; i < surfaces.size(); ++i) {
+    if (static_cast<int>(i) == hit.surface) continue;
+    const PreparedSurface& s = surfaces[i];
+    const double denom = s.normal.dot(u);
+    if (std::abs(denom) < 1e-12) continue;
+    const double t = (s.n_dot_o - s.normal.dot(hit.point)) / denom;
+    if (t <= 1e-6 || t >= length) continue;
+    const Eigen::Vector2d l = s.to_local * (hit.point + t * u - s.origin);
+    bool inside = true;
+    for (const auto& e : s.edges) inside = inside && e.x() * l.x() + e.y() * l.y() + e.z() >= 0;
+    if (inside) return true;
+  }
+  return false;
+}
+
+double baseShade(const std::vector<PreparedSurface>& surfaces, const Hit& hit,
+                 const Eigen::Vector3d& ray, double ambient) {
   if (hit.surface < 0) return kBackgroundRadiance;
   const PreparedSurface& s = surfaces[static_cast<size_t>(hit.surface)];
   const double albedo = patternRegion(*s.surface, hit.x, hit.y).albedo;
   // Light along the line of sight (a ring light at the lens), so shading is the view cosine.
   const double cos_view = std::abs(s.normal.dot(ray)) / ray.norm();
-  double radiance = albedo * (ambient + (1 - ambient) * cos_view);
-  if (laser) {
-    const double dist = laser->normal.dot(hit.point) + laser->d;
-    const double z = dist / laser->sigma_mm;
-    if (z * z < 60) {
-      const Eigen::Vector3d to_source = (laser->source - hit.point).normalized();
-      const double cos_in = std::abs(s.normal.dot(to_source));
-      radiance += laser->power * albedo * cos_in * std::exp(-0.5 * z * z);
-    }
-  }
-  return radiance;
+  return albedo * (ambient + (1 - ambient) * cos_view);
+}
+
+double laserShade(const std::vector<PreparedSurface>& surfaces, const Hit& hit,
+                  const LaserSheet& laser) {
+  if (hit.surface < 0) return 0;
+  const double z = (laser.normal.dot(hit.point) + laser.d) / laser.sigma_mm;
+  if (z * z >= 60 || shadowed(surfaces, hit, laser.source)) return 0;
+  const PreparedSurface& s = surfaces[static_cast<size_t>(hit.surface)];
+  const double albedo = patternRegion(*s.surface, hit.x, hit.y).albedo;
+  const double cos_in = std::abs(s.normal.dot((laser.source - hit.point).normalized()));
+  return laser.power * albedo * cos_in * std::exp(-0.5 * z * z);
+}
+
+// Ray through fractional position (a, b) of a pixel, bilinear between its corner rays (the
+// distortion is smooth enough that this is exact to ~1e-6 px).
+inline Eigen::Vector3d pixelRay(const Eigen::Vector2d& r00, const Eigen::Vector2d& r10,
+                                const Eigen::Vector2d& r01, const Eigen::Vector2d& r11, double a,
+                                double b) {
+  const Eigen::Vector2d xy = (1 - b) * ((1 - a) * r00 + a * r10) + b * ((1 - a) * r01 + a * r11);
+  return {xy.x(), xy.y(), 1.0};
 }
 
 }  // namespace
@@ -119,95 +152,178 @@ Renderer::Renderer(const SimCamera& camera) : camera_(camera) {
   });
 }
 
-cv::Mat Renderer::renderRadiance(const Scene& scene, const LaserSheet* laser) const {
-  const int W = camera_.model.width, H = camera_.model.height;
-  const int N = camera_.edge_samples;
-  const double ambient = camera_.ambient;
-  const auto surfaces = prepare(scene);
-  cv::Mat out(H, W, CV_32F);
+struct StaticScene::Impl {
+  const Renderer* renderer;
+  Scene scene;
+  std::vector<PreparedSurface> surfaces;
+  cv::Mat base;  // CV_32F radiance without laser
+  // Per pixel: what its centre sees and how large its footprint is, to find laser pixels fast.
+  std::vector<Eigen::Vector3f> centre_point;
+  std::vector<int16_t> centre_surface;
+  std::vector<float> footprint_mm;
+};
+
+StaticScene::StaticScene(const Renderer& renderer, Scene scene) : impl_(std::make_shared<Impl>()) {
+  Impl& m = *impl_;
+  m.renderer = &renderer;
+  m.scene = std::move(scene);
+  m.surfaces = prepare(m.scene);
+  if (m.surfaces.size() > 32000) throw std::invalid_argument("scene: too many surfaces");
+  const SimCamera& cam = renderer.camera();
+  const int W = cam.model.width, H = cam.model.height;
+  const int N = cam.edge_samples;
+  const double ambient = cam.ambient;
+  const auto& rays = renderer.cornerRays();
+  const auto& surfaces = m.surfaces;
+  m.base.create(H, W, CV_32F);
+  m.centre_point.resize(static_cast<size_t>(W) * H);
+  m.centre_surface.resize(static_cast<size_t>(W) * H);
+  m.footprint_mm.resize(static_cast<size_t>(W) * H);
   cv::parallel_for_(cv::Range(0, H), [&](const cv::Range& rows) {
     struct Corner {
       Hit hit;
       int64_t region;
-      double laser_dist;
     };
     auto cornerAt = [&](int i, int j) {
-      const Eigen::Vector2d& xy = corner_rays_[static_cast<size_t>(j) * (W + 1) + i];
+      const Eigen::Vector2d& xy = rays[static_cast<size_t>(j) * (W + 1) + i];
       Corner c;
-      const Eigen::Vector3d ray(xy.x(), xy.y(), 1.0);
-      c.hit = nearestHit(surfaces, ray);
+      c.hit = nearestHit(surfaces, Eigen::Vector3d(xy.x(), xy.y(), 1.0));
       c.region = c.hit.surface < 0
                      ? -1
                      : patternRegion(*surfaces[static_cast<size_t>(c.hit.surface)].surface,
                                      c.hit.x, c.hit.y)
                            .id;
-      c.laser_dist = (laser && c.hit.surface >= 0)
-                         ? std::abs(laser->normal.dot(c.hit.point) + laser->d)
-                         : std::numeric_limits<double>::infinity();
       return c;
     };
     std::vector<Corner> top(W + 1), bottom(W + 1);
     for (int i = 0; i <= W; ++i) top[i] = cornerAt(i, rows.start);
     for (int j = rows.start; j < rows.end; ++j) {
       for (int i = 0; i <= W; ++i) bottom[i] = cornerAt(i, j + 1);
-      float* row = out.ptr<float>(j);
-      const Eigen::Vector2d* ray_top = &corner_rays_[static_cast<size_t>(j) * (W + 1)];
+      float* row = m.base.ptr<float>(j);
+      const Eigen::Vector2d* ray_top = &rays[static_cast<size_t>(j) * (W + 1)];
       const Eigen::Vector2d* ray_bottom = ray_top + (W + 1);
       for (int i = 0; i < W; ++i) {
         const Corner* c[4] = {&top[i], &top[i + 1], &bottom[i], &bottom[i + 1]};
+        const size_t pixel = static_cast<size_t>(j) * W + i;
         bool uniform = true;
         for (int k = 1; k < 4 && uniform; ++k)
           uniform = c[k]->hit.surface == c[0]->hit.surface && c[k]->region == c[0]->region;
-        const Eigen::Vector2d r00 = ray_top[i], r10 = ray_top[i + 1], r01 = ray_bottom[i],
-                              r11 = ray_bottom[i + 1];
-        auto rayAt = [&](double a, double b) {  // bilinear inside the pixel; distortion is smooth
-          const Eigen::Vector2d xy =
-              (1 - b) * ((1 - a) * r00 + a * r10) + b * ((1 - a) * r01 + a * r11);
-          return Eigen::Vector3d(xy.x(), xy.y(), 1.0);
-        };
         const int s = c[0]->hit.surface;
+        // Footprint: how far the pixel's corners spread in 3D around its first corner.
+        double foot = 0;
+        for (int k = 1; k < 4; ++k)
+          if (c[k]->hit.surface >= 0 && s >= 0)
+            foot = std::max(foot, (c[k]->hit.point - c[0]->hit.point).norm());
         if (uniform && s >= 0) {
-          // Footprint size on the surface, for the circle-edge and laser tests.
-          double foot = 0;
-          for (int k = 1; k < 4; ++k)
-            foot = std::max(foot, std::hypot(c[k]->hit.x - c[0]->hit.x, c[k]->hit.y - c[0]->hit.y));
           const PreparedSurface& ps = surfaces[static_cast<size_t>(s)];
           if (ps.circles && circleEdgeDistance(*ps.surface, c[0]->hit.x, c[0]->hit.y) < 2 * foot)
             uniform = false;
-          if (laser) {
-            double near = c[0]->laser_dist;
-            for (int k = 1; k < 4; ++k) near = std::min(near, c[k]->laser_dist);
-            if (near < 6 * laser->sigma_mm + 2 * foot) uniform = false;
-          }
         }
+        const Eigen::Vector3d centre_ray =
+            pixelRay(ray_top[i], ray_top[i + 1], ray_bottom[i], ray_bottom[i + 1], 0.5, 0.5);
+        Hit centre;
+        if (s >= 0 && uniform && intersect(surfaces[static_cast<size_t>(s)], centre_ray, &centre))
+          centre.surface = s;
+        else
+          centre = nearestHit(surfaces, centre_ray);
+        m.centre_point[pixel] = centre.point.cast<float>();
+        m.centre_surface[pixel] = static_cast<int16_t>(centre.surface);
+        m.footprint_mm[pixel] = static_cast<float>(uniform ? foot : std::max(foot, 1e3));
         if (uniform) {
-          const Eigen::Vector3d ray = rayAt(0.5, 0.5);
-          Hit hit;
-          if (s >= 0 && intersect(surfaces[static_cast<size_t>(s)], ray, &hit)) {
-            hit.surface = s;
-          } else {
-            hit = nearestHit(surfaces, ray);
-          }
-          row[i] = static_cast<float>(shade(surfaces, hit, ray, ambient, laser));
+          row[i] = static_cast<float>(baseShade(surfaces, centre, centre_ray, ambient));
           continue;
         }
         double sum = 0;
         for (int b = 0; b < N; ++b)
           for (int a = 0; a < N; ++a) {
-            const Eigen::Vector3d ray = rayAt((a + 0.5) / N, (b + 0.5) / N);
-            sum += shade(surfaces, nearestHit(surfaces, ray), ray, ambient, laser);
+            const Eigen::Vector3d ray = pixelRay(ray_top[i], ray_top[i + 1], ray_bottom[i],
+                                                 ray_bottom[i + 1], (a + 0.5) / N, (b + 0.5) / N);
+            sum += baseShade(surfaces, nearestHit(surfaces, ray), ray, ambient);
           }
         row[i] = static_cast<float>(sum / (N * N));
       }
       std::swap(top, bottom);
     }
   });
+}
+
+const cv::Mat& StaticScene::baseRadiance() const { return impl_->base; }
+
+cv::Mat StaticScene::radiance(const LaserSheet& laser) const {
+  const Impl& m = *impl_;
+  const SimCamera& cam = m.renderer->camera();
+  const int W = cam.model.width, H = cam.model.height;
+  const int N = cam.edge_samples;
+  const auto& rays = m.renderer->cornerRays();
+  cv::Mat out = m.base.clone();
+  const float reach = static_cast<float>(6 * laser.sigma_mm);
+  const Eigen::Vector3f n = laser.normal.cast<float>();
+  const float d = static_cast<float>(laser.d);
+  cv::parallel_for_(cv::Range(0, H), [&](const cv::Range& rows) {
+    for (int j = rows.start; j < rows.end; ++j) {
+      float* row = out.ptr<float>(j);
+      const Eigen::Vector2d* ray_top = &rays[static_cast<size_t>(j) * (W + 1)];
+      const Eigen::Vector2d* ray_bottom = ray_top + (W + 1);
+      for (int i = 0; i < W; ++i) {
+        const size_t pixel = static_cast<size_t>(j) * W + i;
+        // Pixels whose footprint cannot reach the sheet get nothing (< exp(-18) of the peak).
+        if (m.centre_surface[pixel] < 0 && m.footprint_mm[pixel] < 1e3f) continue;
+        if (m.centre_surface[pixel] >= 0 &&
+            std::abs(n.dot(m.centre_point[pixel]) + d) > reach + 2 * m.footprint_mm[pixel])
+          continue;
+        const int surface = m.centre_surface[pixel];
+        const bool uniform = surface >= 0 && m.footprint_mm[pixel] < 1e3f;
+        double sum = 0;
+        if (uniform) {
+          // One surface, one print region: the sheet's Gaussian is smooth across the pixel, so
+          // kLaserSamples^2 samples on that surface suffice; shading and shadow from the centre.
+          const PreparedSurface& ps = m.surfaces[static_cast<size_t>(surface)];
+          const Eigen::Vector3d centre = m.centre_point[pixel].cast<double>();
+          Hit c;
+          c.surface = surface;
+          c.point = centre;
+          const Eigen::Vector2d l = ps.to_local * (centre - ps.origin);
+          c.x = l.x();
+          c.y = l.y();
+          if (shadowed(m.surfaces, c, laser.source)) continue;
+          const double albedo = patternRegion(*ps.surface, c.x, c.y).albedo;
+          const double cos_in = std::abs(ps.normal.dot((laser.source - centre).normalized()));
+          const double scale = laser.power * albedo * cos_in;
+          Hit h;
+          for (int b = 0; b < kLaserSamples; ++b)
+            for (int a = 0; a < kLaserSamples; ++a) {
+              const Eigen::Vector3d ray =
+                  pixelRay(ray_top[i], ray_top[i + 1], ray_bottom[i], ray_bottom[i + 1],
+                           (a + 0.5) / kLaserSamples, (b + 0.5) / kLaserSamples);
+              if (!intersect(ps, ray, &h)) continue;
+              const double z = (laser.normal.dot(h.point) + laser.d) / laser.sigma_mm;
+              sum += scale * std::exp(-0.5 * z * z);
+            }
+          row[i] += static_cast<float>(sum / (kLaserSamples * kLaserSamples));
+          continue;
+        }
+        for (int b = 0; b < N; ++b)
+          for (int a = 0; a < N; ++a) {
+            const Eigen::Vector3d ray = pixelRay(ray_top[i], ray_top[i + 1], ray_bottom[i],
+                                                 ray_bottom[i + 1], (a + 0.5) / N, (b + 0.5) / N);
+            sum += laserShade(m.surfaces, nearestHit(m.surfaces, ray), laser);
+          }
+        row[i] += static_cast<float>(sum / (N * N));
+      }
+    }
+  });
   return out;
 }
 
-cv::Mat Renderer::expose(const cv::Mat& radiance, uint64_t seed, bool noise) const {
+cv::Mat Renderer::renderRadiance(const Scene& scene, const LaserSheet* laser) const {
+  const StaticScene prepared(*this, scene);
+  return laser ? prepared.radiance(*laser) : prepared.baseRadiance().clone();
+}
+
+cv::Mat Renderer::expose(const cv::Mat& radiance, uint64_t seed, bool noise,
+                         double exposure_scale) const {
   const double full_scale = std::ldexp(1.0, camera_.bit_depth) - 1;
-  const double gain = full_scale * camera_.white_level * camera_.exposure;
+  const double gain = full_scale * camera_.white_level * camera_.exposure * exposure_scale;
   cv::Mat signal;
   if (camera_.blur_sigma_px > 0)
     cv::GaussianBlur(radiance, signal, cv::Size(0, 0), camera_.blur_sigma_px, 0,

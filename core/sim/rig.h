@@ -47,7 +47,7 @@ struct SimGalvo {
 struct SimLaser {
   Eigen::Vector3d origin_galvo_mm{0, 0, -60};
   Eigen::Vector3d direction_galvo{0, 0, 1};
-  double sheet_sigma_mm = 0.25;  // 1 sigma Gaussian thickness of the sheet
+  double sheet_sigma_mm = 0.6;  // 1 sigma Gaussian thickness of the sheet
   double power = 1.2;            // peak radiance on albedo 1 at normal incidence, in white units
 };
 

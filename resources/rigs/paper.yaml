@@ -39,7 +39,7 @@ galvo:
 laser:
   origin_galvo_mm: [0.0, 0.0, -60.0]
   direction_galvo: [0.0, 0.0, 1.0]
-  sheet_sigma_mm: 0.25
+  sheet_sigma_mm: 0.6
   power: 1.2
 board:
   spec: "chessboard:11x8:25"

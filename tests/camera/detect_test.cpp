@@ -114,13 +114,16 @@ TEST(DetectBoard, SixteenBitAndColourImages) {
 }
 
 TEST(DetectBoard, NoBoardIsNotFoundAndDoesNotCrash) {
-  cv::Mat noise(480, 640, CV_8U);
+  // Small images: the classic detector takes seconds to give up on a 640x480 noise image.
+  cv::Mat noise(240, 320, CV_8U);
   cv::RNG rng(7);
   rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
-  cv::Mat shapes(480, 640, CV_8U, cv::Scalar(128));
-  cv::rectangle(shapes, cv::Rect(100, 100, 80, 60), cv::Scalar(0), cv::FILLED);
-  cv::circle(shapes, cv::Point(400, 300), 50, cv::Scalar(255), cv::FILLED);
-  const cv::Mat black = cv::Mat::zeros(480, 640, CV_16U);  // all-zero 16-bit: max 0
+  cv::Mat shapes(240, 320, CV_8U, cv::Scalar(128));
+  cv::rectangle(shapes, cv::Rect(50, 50, 40, 30), cv::Scalar(0), cv::FILLED);
+  cv::circle(shapes, cv::Point(200, 150), 25, cv::Scalar(255), cv::FILLED);
+  for (int k = 0; k < 20; ++k)
+    cv::circle(shapes, cv::Point(20 + 14 * k, 200), 4, cv::Scalar(0), cv::FILLED);
+  const cv::Mat black = cv::Mat::zeros(240, 320, CV_16U);  // all-zero 16-bit: max 0
   for (const cv::Mat* img : std::vector<const cv::Mat*>{&noise, &shapes, &black})
     for (const char* spec : {"chessboard:9x6:25", "circles:7x7:30", "acircles:4x11:20"})
       for (auto det : {ChessboardDetector::Auto, ChessboardDetector::Classic}) {

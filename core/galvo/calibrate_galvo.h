@@ -1,0 +1,87 @@
+#pragma once
+// Galvo calibration (paper 3.1, Eq. 1-4; DESIGN "The method" steps 2-3): laser planes per voltage
+// -> galvo axis and frame -> phi(U) -> nonlinear least-squares refinement over all stripe points.
+//
+// Paper model, exactly as the paper: per-voltage plane fits; axis direction = the unit vector most
+// orthogonal to all plane normals (smallest right singular vector of the stacked normals);
+// x_w = axis; y_w = the normal at u0 orthogonalised against x_w; z_w = x_w x y_w; origin = the
+// point of the axis nearest (least squares) to all planes, constrained to the camera's oyz plane
+// x_c = 0 (the paper) or, when the axis is within 15 deg of parallel to that plane, to the plane
+// through the camera centre perpendicular to the axis (the point nearest the camera centre);
+// phi_i per voltage; phi(U) fitted linear (or quadratic); then Ceres refines the axis direction,
+// the axis position, the frame roll and the phi coefficients by minimising the point-to-plane
+// distances of all inlier stripe points.
+//
+// Conventions and gauge (see galvo_model.h): u0 = the calibrated voltage nearest the middle of
+// the voltage range; c0 = 0 (y_w is the model's normal at u0, the frame roll is estimated
+// instead); x_w is oriented so that phi grows with the voltage; z_w points from the axis to the
+// stripes seen at u0 (the beam direction). The origin's position along the axis is a pure
+// convention (nothing depends on it) and is re-applied after the refinement.
+//
+// Mirror model: the planes of a physical galvo whose mirror surface is e mm off the rotation axis
+// (rho = 2 e cos(beta - phi/2), see galvo_model.h), fitted by Ceres over all points from the
+// refined paper model. Parameterisation without gauge freedom: the paper model's parameters plus
+// e. The incidence (beta, options.mirror_angle_rad) and a possible offset of the laser fan from
+// the axis are NOT estimated: over a scan of a few tens of degrees they trade almost exactly
+// against the axis position (the plane family they produce differs by ~e phi^3 / 48, under a
+// micrometre), so estimating them is ill-conditioned. A wrong beta therefore shifts the fitted
+// axis by up to ~e but leaves the planes as accurate; e is the mirror offset only if beta is right
+// and the fan contains the axis.
+//
+// Which model explains the data: compare rms_mm (training, the mirror model is never worse: it
+// nests the paper model) and, above all, holdout_rms_mm (voltages the model was not fitted to).
+// The result of a Mirror calibration also carries the paper model's figures (paper_*).
+#include <limits>
+#include <vector>
+
+#include "core/galvo/galvo_model.h"
+#include "core/galvo/laser_plane.h"
+#include "core/geometry/progress.h"
+
+namespace stria {
+
+struct GalvoCalibrationOptions {
+  GalvoModelType model = GalvoModelType::Paper;
+  bool quadratic_phi = false;
+  double inlier_threshold_mm = 0.5;  // RANSAC threshold of the per-voltage plane fits
+  // Validation: hold out the k-th, 2k-th, ... voltage (in voltage order; never the lowest or
+  // highest) and fit once without them. 0 = leave-one-voltage-out over every interior voltage.
+  // 1 is invalid (it would hold out everything).
+  int holdout_every = 0;
+  double mirror_angle_rad = 0.785398163397;  // beta (45 deg), held fixed; Mirror model only
+  double robust_loss_mm = 0;  // Huber scale of the refinement; 0 = plain least squares
+  int max_iterations = 100;   // of each Ceres refinement
+  void check() const;         // throws std::invalid_argument naming the bad field
+};
+
+struct GalvoCalibration {
+  GalvoModel model;
+  std::vector<LaserPlaneFit> planes;       // per voltage, in input order
+  std::vector<double> phi_residuals_rad;   // per voltage: measured plane's phi - model phi(U)
+  std::vector<double> plane_rms_mm;        // per voltage: final model, RMS over its inliers
+  double rms_mm = 0;                       // final model, all inlier points of all voltages
+  // Inlier points of held-out voltages against models fitted without them (NaN when there are
+  // too few voltages to hold any out).
+  double holdout_rms_mm = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> holdout_voltages;  // the voltages that were held out
+  // The refined paper model's figures on the same data (equal to the above for a Paper fit).
+  double paper_rms_mm = 0;
+  double paper_holdout_rms_mm = std::numeric_limits<double>::quiet_NaN();
+  double normal_spread_rad = 0;  // RMS angle of the plane normals about their mean (scan extent)
+};
+
+// Throws std::invalid_argument for bad options or observations (fewer than 2 voltages, fewer than
+// the model needs: paper 2 / 3 with quadratic phi, mirror one more; a voltage given twice; a
+// voltage with points from fewer than 2 board poses; ...), std::runtime_error when the data do not
+// define a galvo (all planes parallel; normals that do not share one perpendicular axis),
+// Cancelled when `progress` returns false.
+GalvoCalibration calibrateGalvo(const std::vector<LaserPlaneObservation>& observations,
+                                const GalvoCalibrationOptions& options,
+                                const Progress& progress = {});
+
+// Signed distance (mm) of every point of every observation (all points, outliers included), in
+// order, to model.planeAt(observation.voltage).
+std::vector<double> pointPlaneResiduals(const GalvoModel& model,
+                                        const std::vector<LaserPlaneObservation>& observations);
+
+}  // namespace stria

@@ -1,0 +1,209 @@
+#include "core/sim/capture.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <stdexcept>
+
+#include "core/io/atomic_write.h"
+#include "core/io/laser_capture.h"
+#include "core/io/session.h"
+#include "core/sim/galvo_sim.h"
+#include "core/sim/scene.h"
+#include "core/sim/view_plan.h"
+
+namespace stria::sim {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<double> degrees(const Eigen::VectorXd& q) {
+  std::vector<double> out;
+  for (Eigen::Index i = 0; i < q.size(); ++i) out.push_back(q[i] * 180.0 / M_PI);
+  return out;
+}
+
+void writeFlangePose(const CaptureContext& ctx, const RobotState& state, const fs::path& file) {
+  RobotPoseRecord pose;
+  pose.convention = ctx.rig.robot.convention;
+  pose.T_base_flange = state.T_base_flange_reported;
+  pose.joints_deg = degrees(state.joints);
+  writeRobotPose(file, pose);
+}
+
+Progress scaled(const Progress& p, double from, double to) {
+  if (!p) return {};
+  return [=](double f, std::string_view what) { return p(from + (to - from) * f, what); };
+}
+
+// The board must stay above the table (base z = 0) and within the robot's reach.
+bool boardPlaceable(const CaptureContext& ctx, const Pose& T_cam_board) {
+  const Rig& rig = ctx.rig;
+  for (const auto& p : boardOutline(rig.board))
+    if ((rig.camera.T_base_cam * T_cam_board * p).z() < 20) return false;
+  const Pose target = rig.camera.T_base_cam * T_cam_board * rig.robot.T_flange_board.inverse();
+  return rig.robot.truth.inverse(target, ctx.robot.state().joints).has_value();
+}
+
+// Moves the robot so the board is at `T_cam_board_planned`; returns where it really is.
+std::pair<RobotState, Pose> holdBoard(CaptureContext& ctx, const Pose& T_cam_board_planned,
+                                      const std::string& what) {
+  const Rig& rig = ctx.rig;
+  const Pose target = rig.camera.T_base_cam * T_cam_board_planned * rig.robot.T_flange_board.inverse();
+  const auto state = ctx.robot.placeTrueFlange(target);
+  if (!state) throw std::runtime_error("simulate: robot cannot reach " + what);
+  const Pose T_cam_board =
+      rig.camera.T_base_cam.inverse() * state->T_base_flange_true * rig.robot.T_flange_board;
+  return {*state, T_cam_board};
+}
+
+Scene sceneWithBoard(const Rig& rig, const Pose& T_cam_board) {
+  Scene scene;
+  scene.surfaces.push_back(boardSurface(rig.board, T_cam_board));
+  const Pose T_cam_base = rig.camera.T_base_cam.inverse();
+  for (const auto& obj : rig.objects) addObjectSurfaces(obj, T_cam_base, scene);
+  return scene;
+}
+
+void saveTruth(const CaptureContext& ctx) {
+  writeGroundTruth(ctx.session / session_files::kGroundTruth, ctx.truth);
+}
+
+}  // namespace
+
+void captureCameraViews(CaptureContext& ctx, int views, const Progress& progress) {
+  const Rig& rig = ctx.rig;
+  fs::create_directories(ctx.session / session_files::kCameraDir);
+  BoardViewPlanOptions plan;
+  plan.views = views;
+  plan.seed = ctx.seed;
+  // Between ~650 mm and just above the table, which lies ~900 mm from the camera.
+  plan.min_distance_mm = 650;
+  plan.max_distance_mm = 880;
+  const auto planned = planBoardViews(rig, plan, [&](const Pose& T) { return boardPlaceable(ctx, T); });
+  for (int k = 0; k < views; ++k) {
+    const std::string name = viewName("view", k);
+    reportProgress(progress, static_cast<double>(k) / views, "camera view " + name);
+    const auto [state, T_cam_board] = holdBoard(ctx, planned[k], name);
+    const cv::Mat image =
+        ctx.renderer.render(sceneWithBoard(rig, T_cam_board), ctx.seed * 1000003 + k, nullptr, ctx.noise);
+    // Image and pose reach the disk before anything else happens.
+    const fs::path dir = ctx.session / session_files::kCameraDir;
+    writeImageAtomic(dir / (name + ".png"), image);
+    writeFlangePose(ctx, state, dir / (name + ".yaml"));
+    ctx.truth.camera_views.push_back({name, T_cam_board, state.T_base_flange_true});
+    saveTruth(ctx);
+  }
+  reportProgress(progress, 1.0, "camera views done");
+}
+
+void captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan, const Progress& progress) {
+  const Rig& rig = ctx.rig;
+  if (plan.poses < 2 || plan.voltages < 2)
+    throw std::invalid_argument("simulate: the galvo set needs >= 2 board poses and >= 2 voltages");
+  const CameraModel& cam = rig.camera.model;
+  std::mt19937_64 rng(ctx.seed * 31 + 7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  GalvoSim galvo(rig, ctx.seed * 131 + 3);
+  galvo.setJitterEnabled(ctx.noise);
+  // 80 % of the galvo's range: at its very ends the stripe leaves boards that must also be seen
+  // whole, so fewer than two boards would catch it.
+  const double span = rig.galvo.voltage_max - rig.galvo.voltage_min;
+  const double vmin = rig.galvo.voltage_min + 0.1 * span, vmax = rig.galvo.voltage_max - 0.1 * span;
+  std::vector<double> voltages;
+  for (int i = 0; i < plan.voltages; ++i)
+    voltages.push_back(vmin + (vmax - vmin) * i / (plan.voltages - 1));
+  // Boards alternate between the left and right of the field and between near and far, so
+  // every voltage's stripe crosses at least two boards at different depths.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& p : boardOutline(rig.board)) centre += p / 4.0;
+  for (int k = 0; k < plan.poses; ++k) {
+    const std::string name = viewName("pose", k);
+    reportProgress(progress, static_cast<double>(k) / plan.poses, "galvo " + name);
+    Pose planned;
+    bool found = false;
+    for (int attempt = 0; attempt < 400 && !found; ++attempt) {
+      // Start at the edge of the field and move inwards until the whole board is visible.
+      const double inward = std::min(1.0, attempt / 300.0) * 0.3;
+      const double side = (k % 2 == 0) ? 0.15 + inward : 0.85 - inward;
+      const double u = cam.width * (side + 0.02 * (unit(rng) - 0.5));
+      const double v = cam.height * (0.5 + 0.1 * (unit(rng) - 0.5));
+      const double dist = ((k / 2) % 2 == 0 ? 820.0 : 720.0) + 40 * (unit(rng) - 0.5);
+      const double tilt = (10 + 20 * unit(rng)) * M_PI / 180;
+      const double axis = unit(rng) * 2 * M_PI;
+      Pose T = Pose::Identity();
+      T.linear() = Eigen::AngleAxisd(tilt, Eigen::Vector3d(std::cos(axis), std::sin(axis), 0)).matrix();
+      T.translation() = cam.ray({u, v}) * dist - T.linear() * centre;
+      found = boardFullyVisible(rig, T, 8) && boardPlaceable(ctx, T);
+      planned = T;
+    }
+    if (!found) throw std::runtime_error("simulate: cannot place galvo board " + name);
+    const auto [state, T_cam_board] = holdBoard(ctx, planned, name);
+    const fs::path dir = ctx.session / kGalvoDir / name;
+    fs::create_directories(dir);
+    writeFlangePose(ctx, state, dir / "pose.yaml");
+    const StaticScene scene(ctx.renderer, sceneWithBoard(rig, T_cam_board));
+    const uint64_t base_seed = ctx.seed * 7777 + static_cast<uint64_t>(k) * 1000;
+    LaserCaptureIndex index;
+    index.exposure = plan.exposure;
+    index.laser_off = "laser_off.png";
+    writeImageAtomic(dir / index.laser_off,
+                     ctx.renderer.expose(scene.baseRadiance(), base_seed, ctx.noise, plan.exposure));
+    writeLaserCaptureIndex(dir / kGalvoIndexFile, index);
+    GroundTruthGalvoPose gt;
+    gt.name = name;
+    gt.T_cam_board = T_cam_board;
+    for (size_t i = 0; i < voltages.size(); ++i) {
+      const LaserSheet sheet = galvo.command(voltages[i]);
+      const std::string file = laserImageName(voltages[i]);
+      writeImageAtomic(dir / file, ctx.renderer.expose(scene.radiance(sheet), base_seed + 1 + i,
+                                                       ctx.noise, plan.exposure));
+      index.voltages.push_back(voltages[i]);
+      index.files.push_back(file);
+      writeLaserCaptureIndex(dir / kGalvoIndexFile, index);
+      gt.voltages.push_back(voltages[i]);
+      gt.mirror_angles_rad.push_back(galvo.lastAngle());
+    }
+    ctx.truth.galvo_poses.push_back(std::move(gt));
+    saveTruth(ctx);
+  }
+  reportProgress(progress, 1.0, "galvo set done");
+}
+
+void captureScan(CaptureContext& ctx, const ScanPlan& plan, const Progress& progress) {
+  const Rig& rig = ctx.rig;
+  if (plan.steps < 2) throw std::invalid_argument("simulate: a scan needs >= 2 steps");
+  GalvoSim galvo(rig, ctx.seed * 977 + 5);
+  galvo.setJitterEnabled(ctx.noise);
+  Scene scene;
+  const Pose T_cam_base = rig.camera.T_base_cam.inverse();
+  for (const auto& obj : rig.objects) addObjectSurfaces(obj, T_cam_base, scene);
+  const StaticScene prepared(ctx.renderer, std::move(scene));
+  const fs::path dir = ctx.session / kScanDir / plan.name;
+  fs::create_directories(dir);
+  LaserCaptureIndex index;
+  index.exposure = plan.exposure;
+  GroundTruthScan gt;
+  gt.name = plan.name;
+  for (int i = 0; i < plan.steps; ++i) {
+    if (i % 10 == 0)
+      reportProgress(progress, static_cast<double>(i) / plan.steps, "scan frame " + std::to_string(i));
+    const double u = plan.from_volts + (plan.to_volts - plan.from_volts) * i / (plan.steps - 1);
+    const LaserSheet sheet = galvo.command(u);
+    char file[32];
+    std::snprintf(file, sizeof file, "frame_%04d.png", i);
+    writeImageAtomic(dir / file, ctx.renderer.expose(prepared.radiance(sheet),
+                                                     ctx.seed * 99991 + i, ctx.noise, plan.exposure));
+    index.voltages.push_back(u);
+    index.files.push_back(file);
+    gt.voltages.push_back(u);
+    gt.mirror_angles_rad.push_back(galvo.lastAngle());
+    writeLaserCaptureIndex(dir / kScanIndexFile, index);
+  }
+  ctx.truth.scans.push_back(std::move(gt));
+  saveTruth(ctx);
+  reportProgress(progress, 1.0, "scan done");
+}
+
+}  // namespace stria::sim

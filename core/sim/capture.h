@@ -1,0 +1,46 @@
+#pragma once
+// The virtual cell's capture sessions: what an engineer would record with the real cell, written
+// to a session folder image by image (docs/session-layout.md), with the truth kept aside.
+#include <filesystem>
+#include <string>
+
+#include "core/geometry/progress.h"
+#include "core/sim/ground_truth.h"
+#include "core/sim/renderer.h"
+#include "core/sim/rig.h"
+#include "core/sim/robot_sim.h"
+
+namespace stria::sim {
+
+struct CaptureContext {
+  const Rig& rig;
+  const Renderer& renderer;
+  RobotSim& robot;
+  GroundTruth& truth;
+  std::filesystem::path session;
+  uint64_t seed = 1;
+  bool noise = true;
+};
+
+// camera/view_NNN.png + .yaml: the robot holds the board at planned views.
+void captureCameraViews(CaptureContext& ctx, int views, const Progress& progress);
+
+struct GalvoCapturePlan {
+  int poses = 4;
+  int voltages = 11;      // evenly over the rig's voltage range
+  double exposure = 0.5;  // relative; laser images are taken darker so the stripe never clips
+};
+// galvo/pose_NNN/laser_off.png, U_*.png, capture.yaml, pose.yaml: for each board pose the
+// laser-off image and one laser-on image per voltage.
+void captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan, const Progress& progress);
+
+struct ScanPlan {
+  std::string name = "scan_000";
+  double from_volts = -5, to_volts = 5;
+  int steps = 400;
+  double exposure = 0.5;
+};
+// scan/NAME/frame_NNNN.png + scan.yaml: a sweep over the rig's objects (the robot away).
+void captureScan(CaptureContext& ctx, const ScanPlan& plan, const Progress& progress);
+
+}  // namespace stria::sim

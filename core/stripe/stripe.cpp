@@ -1,0 +1,134 @@
+// The extractor's driver: per scan line, candidates -> profile checks -> selection -> centre.
+#include "core/stripe/stripe.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <utility>
+
+#include "core/stripe/candidates.h"
+#include "core/stripe/gravity.h"
+#include "core/stripe/input_check.h"
+#include "core/stripe/steger.h"
+
+namespace stria {
+namespace {
+
+using namespace stripe_internal;
+
+constexpr int kMaxRunsPerLine = 32;
+// Gravity: centroid window and level (see stripe.h).
+constexpr double kGravityWindowFwhm = 1.5;
+constexpr double kGravityThreshold = 0.0;
+
+struct Candidate {
+  Profile profile;
+  double score = 0;
+};
+
+// Rows of `img` inside `roi`; Cols are run on the transposed image.
+template <typename T>
+void scanRows(const cv::Mat& img, const cv::Mat& mask, const cv::Rect& roi,
+              const StripeOptions& o, StripeResult& res) {
+  const StegerKernels* kernels =
+      o.method == StripeMethod::Steger ? &stegerKernels(o.sigma_px) : nullptr;
+  // A run is cut near min_peak above background, so it can be a few times the FWHM long.
+  const int max_run = static_cast<int>(std::ceil(4 * o.max_width_px)) + 4;
+  std::vector<Run> runs;
+  std::vector<Candidate> cands;
+  std::vector<int> order;
+  std::vector<T> masked(mask.empty() ? 0 : roi.width);
+  bool have_prev = false;
+  double prev = 0;
+  for (int v = roi.y; v < roi.y + roi.height; ++v) {
+    const T* row = img.ptr<T>(v);
+    const T* line = row + roi.x;
+    int count = roi.width;
+    if (!mask.empty()) {
+      count = applyMask(line, mask.ptr<std::uint8_t>(v) + roi.x, roi.width, masked.data());
+      line = masked.data();
+    }
+    findRuns(line, roi.width, count, o.min_peak, max_run, kMaxRunsPerLine, runs);
+    if (runs.empty()) continue;
+    cands.clear();
+    for (Run r : runs) {
+      r.begin += roi.x;
+      r.end += roi.x;
+      r.peak_pos += roi.x;
+      const Profile p = measureProfile(row, img.cols, r);
+      if (p.contrast < o.min_peak || p.width() < o.min_width_px || p.width() > o.max_width_px)
+        continue;
+      cands.push_back({p, p.contrast * p.quality()});
+    }
+    if (cands.empty()) continue;
+    // Preference order: best score first; with tracking, the nearest to the previous centre
+    // (if within max_jump_px) goes in front.
+    order.resize(cands.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return cands[a].score > cands[b].score; });
+    if (o.track_continuity && have_prev) {
+      auto dist = [&](int i) { return std::abs(cands[i].profile.peak_pos - prev); };
+      const auto nearest = std::min_element(order.begin(), order.end(),
+                                            [&](int a, int b) { return dist(a) < dist(b); });
+      if (dist(*nearest) <= o.max_jump_px) std::rotate(order.begin(), nearest, nearest + 1);
+    }
+    bool found = false;
+    for (int idx : order) {
+      const Profile& p = cands[idx].profile;
+      StripePoint pt;
+      if (kernels) {
+        StegerCentre c;
+        if (!stegerCentre<T>(img, p.peak_pos, v, *kernels, c)) continue;
+        pt.u = c.u;
+        pt.v = c.v;
+      } else {
+        double u = 0;
+        if (!gravityCentre(row, img.cols, p, kGravityWindowFwhm, kGravityThreshold, u)) continue;
+        pt.u = u;
+        pt.v = v;
+      }
+      pt.width = p.width();
+      pt.peak = p.peak;
+      pt.quality = p.quality();
+      res.points.push_back(pt);
+      have_prev = true;
+      prev = pt.u;
+      found = true;
+      break;
+    }
+    res.rejected_candidates += static_cast<int>(cands.size()) - (found ? 1 : 0);
+  }
+}
+
+void scanRowsAnyDepth(const cv::Mat& img, const cv::Mat& mask, const cv::Rect& roi,
+                      const StripeOptions& o, StripeResult& res) {
+  if (img.depth() == CV_8U)
+    scanRows<std::uint8_t>(img, mask, roi, o, res);
+  else
+    scanRows<std::uint16_t>(img, mask, roi, o, res);
+}
+
+}  // namespace
+
+StripeResult extractStripe(const cv::Mat& image, const StripeOptions& options) {
+  const cv::Rect roi = stripe_internal::checkStripeInput(image, options, "extractStripe");
+  StripeResult res;
+  res.direction_used = options.direction == ScanDirection::Auto
+                           ? estimateStripeDirection(image, options)
+                           : options.direction;
+  if (res.direction_used == ScanDirection::Rows) {
+    scanRowsAnyDepth(image, options.mask, roi, options, res);
+    return res;
+  }
+  // Columns: scan the rows of the transposed image (one code path), then swap back.
+  cv::Mat t, tmask;
+  cv::transpose(image, t);
+  if (!options.mask.empty()) cv::transpose(options.mask, tmask);
+  scanRowsAnyDepth(t, tmask, cv::Rect(roi.y, roi.x, roi.height, roi.width), options, res);
+  for (auto& p : res.points) std::swap(p.u, p.v);
+  return res;
+}
+
+}  // namespace stria
