@@ -31,7 +31,7 @@ file(READ "${CMAKE_SOURCE_DIR}/resources/rigs/paper.yaml" STRIA_PAPER_RIG_YAML)
 configure_file(sim/builtin_rigs.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_rigs.cpp" @ONLY)
 target_sources(stria_sim PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_rigs.cpp")
 
-stria_module(scan DEPS stria_galvo stria_stripe stria_camera stria_geometry)
+stria_module(scan DEPS stria_galvo stria_stripe stria_camera stria_io stria_geometry)
 stria_module(ops DEPS stria_io stria_scan stria_galvo stria_stripe stria_camera stria_robot
              stria_geometry stria_sim Ceres::ceres)
 

@@ -215,6 +215,9 @@ CameraCalibrationResult calibrateCamera(const std::vector<ViewObservation>& view
   if (flags.zero_tangent) r.std_dist[2] = r.std_dist[3] = 0;
   if (!flags.use_k3) r.std_dist[4] = 0;
   if (flags.fix_principal_point) r.std_cx = r.std_cy = 0;
+  // With a fixed aspect ratio OpenCV estimates fy and derives fx = aspect * fy (reporting 0 for
+  // fx); its uncertainty is then aspect * std(fy).
+  if (flags.fix_aspect_ratio) r.std_fx = r.std_fy * r.model.fx / r.model.fy;
 
   r.coverage = computeCoverage(views, board, image_size);
   return r;

@@ -43,16 +43,21 @@ bool detectSB(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point
       cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY);
 }
 
+// Gradient-based sub-pixel refinement. Its window comes from the corner spacing: large enough
+// to average over the corner, small enough never to reach the neighbouring corner. Run to a
+// tight tolerance so that SB and classic starting points converge to the same corner.
+void refineCorners(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f>* pts) {
+  const double spacing = minNeighbourSpacing(*pts, board.cols, board.rows);
+  const int half = std::max(2, std::min(11, static_cast<int>(spacing / 3)));
+  cv::cornerSubPix(gray, *pts, cv::Size(half, half), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-4));
+}
+
 bool detectClassic(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f>* pts) {
   if (!cv::findChessboardCorners(gray, board.patternSize(), *pts,
                                  cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE))
     return false;
-  // Search window half-size from the corner spacing: large enough to average over the corner,
-  // small enough never to reach the neighbouring corner.
-  const double spacing = minNeighbourSpacing(*pts, board.cols, board.rows);
-  const int half = std::max(2, std::min(11, static_cast<int>(spacing / 3)));
-  cv::cornerSubPix(gray, *pts, cv::Size(half, half), cv::Size(-1, -1),
-                   cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 30, 0.01));
+  refineCorners(gray, board, pts);
   return true;
 }
 
@@ -123,6 +128,13 @@ Detection detectBoard(const cv::Mat& image, const BoardSpec& board, ChessboardDe
   if (board.type == BoardType::Chessboard) {
     if (detector != ChessboardDetector::Classic && detectSB(gray, board, &pts)) {
       d.method = "sb";
+      // SB finds boards the classic detector misses, but its own corner estimate is biased by
+      // up to ~0.3 px on large or tilted squares (measured on the virtual rig and on
+      // opencv-left); the same refinement as the classic path removes that.
+      if (detector == ChessboardDetector::Auto) {
+        refineCorners(gray, board, &pts);
+        d.method = "sb+subpix";
+      }
     } else if (detector != ChessboardDetector::SectorBased) {
       pts.clear();
       if (detectClassic(gray, board, &pts)) d.method = "classic";

@@ -9,7 +9,7 @@
 namespace stria {
 
 enum class ChessboardDetector {
-  Auto,         // cv::findChessboardCornersSB, falling back to Classic when it finds nothing
+  Auto,         // cv::findChessboardCornersSB + cornerSubPix; Classic when SB finds nothing
   SectorBased,  // only cv::findChessboardCornersSB (NORMALIZE_IMAGE | EXHAUSTIVE | ACCURACY)
   Classic,      // only cv::findChessboardCorners (ADAPTIVE_THRESH | NORMALIZE_IMAGE) + cornerSubPix
 };
@@ -18,7 +18,7 @@ struct Detection {
   bool found = false;
   // board.pointCount() points when found, in BoardSpec::objectPoints() order; empty otherwise.
   std::vector<cv::Point2f> points;
-  std::string method;  // "sb", "classic" or "circles"; empty when not found
+  std::string method;  // "sb+subpix", "sb", "classic" or "circles"; empty when not found
 };
 
 // Converts an 8- or 16-bit, 1-, 3- or 4-channel image to 8-bit gray (16-bit is scaled so that

@@ -57,7 +57,7 @@ std::string modelName(GalvoModelType type, bool quadratic) {
 
 // The model's plane at `voltage` from the refinement parameters; templated for autodiff.
 // rot: perturbation (angle-axis) of R0; orig: origin offset along R0's y and z; coeffs: c0 c1 c2;
-// e: mirror offset.
+// e: mirror offset; eta: this voltage's angle jitter (added to phi).
 struct PlaneParams {
   Eigen::Matrix3d R0;
   Eigen::Vector3d o0;
@@ -67,10 +67,10 @@ struct PlaneParams {
 };
 
 template <typename T>
-void modelPlane(const PlaneParams& pp, double voltage, const T* rot, const T* orig,
-                const T* coeffs, const T* e, T* n_cam, T* d) {
+void modelPlane(const PlaneParams& pp, double voltage, const T* rot, const T* orig, const T* coeffs,
+                const T* e, const T* eta, T* n_cam, T* d) {
   const double du = voltage - pp.u0;
-  const T phi = coeffs[0] + coeffs[1] * du + coeffs[2] * (du * du);
+  const T phi = coeffs[0] + coeffs[1] * du + coeffs[2] * (du * du) + eta[0];
   const T n_g[3] = {T(0), cos(phi), sin(phi)};
   T n_loc[3];
   ceres::AngleAxisRotatePoint(rot, n_g, n_loc);
@@ -89,9 +89,10 @@ struct VoltageCost {
   const PlaneParams* pp;
   const VoltageData* v;
   template <typename T>
-  bool operator()(const T* rot, const T* orig, const T* coeffs, const T* e, T* res) const {
+  bool operator()(const T* rot, const T* orig, const T* coeffs, const T* e, const T* eta,
+                  T* res) const {
     T n[3], d;
-    modelPlane(*pp, v->voltage, rot, orig, coeffs, e, n, &d);
+    modelPlane(*pp, v->voltage, rot, orig, coeffs, e, eta, n, &d);
     for (int r = 0; r < 3; ++r)
       res[r] = v->sqrt_scatter(r, 0) * n[0] + v->sqrt_scatter(r, 1) * n[1] +
                v->sqrt_scatter(r, 2) * n[2];
@@ -107,10 +108,21 @@ struct PointCost {
   double voltage;
   Eigen::Vector3d p;
   template <typename T>
-  bool operator()(const T* rot, const T* orig, const T* coeffs, const T* e, T* res) const {
+  bool operator()(const T* rot, const T* orig, const T* coeffs, const T* e, const T* eta,
+                  T* res) const {
     T n[3], d;
-    modelPlane(*pp, voltage, rot, orig, coeffs, e, n, &d);
+    modelPlane(*pp, voltage, rot, orig, coeffs, e, eta, n, &d);
     res[0] = n[0] * p(0) + n[1] * p(1) + n[2] * p(2) + d;
+    return true;
+  }
+};
+
+// The jitter prior eta / sigma_eta, scaled to point-residual units (mm).
+struct JitterPrior {
+  double weight;  // sigma_points / sigma_eta
+  template <typename T>
+  bool operator()(const T* eta, T* res) const {
+    res[0] = weight * eta[0];
     return true;
   }
 };
@@ -167,8 +179,9 @@ InitialFrame paperInitialModel(const std::vector<const VoltageData*>& data, bool
   InitialFrame out;
   out.normal_spread_rad = sv(1) / sv(0);
   if (!(sv(1) >= kMinNormalSpreadRad * sv(0)))
-    throw std::runtime_error("all laser planes are parallel: the galvo axis is undefined (did the "
-                             "galvo move?)");
+    throw std::runtime_error(
+        "all laser planes are parallel: the galvo axis is undefined (did the "
+        "galvo move?)");
   Eigen::Vector3d axis = svd.matrixV().col(2).normalized();
   int worst = 0;
   for (int i = 0; i < n; ++i)
@@ -239,10 +252,16 @@ InitialFrame paperInitialModel(const std::vector<const VoltageData*>& data, bool
   return out;
 }
 
+// How the per-voltage angle jitter eta_i enters a refinement.
+enum class JitterMode {
+  None,   // eta_i = 0: planes exactly on the phi(U) curve
+  Prior,  // eta_i ~ N(0, sigma_eta^2), phi coefficients free (the final, joint stage)
+};
+
 // Ceres refinement of `init` over all points of `data` as model `type`.
 GalvoModel refine(const GalvoModel& init, GalvoModelType type,
                   const std::vector<const VoltageData*>& data,
-                  const GalvoCalibrationOptions& options) {
+                  const GalvoCalibrationOptions& options, JitterMode jitter, double prior_weight) {
   PlaneParams pp;
   pp.R0 = init.T_cam_galvo.linear();
   pp.o0 = init.T_cam_galvo.translation();
@@ -250,25 +269,33 @@ GalvoModel refine(const GalvoModel& init, GalvoModelType type,
   pp.beta = options.mirror_angle_rad;
   pp.mirror = type == GalvoModelType::Mirror;
   const bool quadratic = init.phi_coeffs.size() == 3;
+  const int n = static_cast<int>(data.size());
 
   double rot[3] = {0, 0, 0}, orig[2] = {0, 0};
   double coeffs[3] = {init.phi_coeffs[0], init.phi_coeffs[1], quadratic ? init.phi_coeffs[2] : 0};
   double e[1] = {init.type == GalvoModelType::Mirror ? init.mirror_offset_mm : 0.0};
+  std::vector<double> eta(n, 0.0);  // jitter per voltage (nuisance, not part of the model)
 
   ceres::Problem problem;
-  for (const auto* v : data) {
+  for (int i = 0; i < n; ++i) {
+    const VoltageData* v = data[i];
     if (options.robust_loss_mm > 0) {
       for (const auto& p : v->points) {
-        auto* cost = new ceres::AutoDiffCostFunction<PointCost, 1, 3, 2, 3, 1>(
+        auto* cost = new ceres::AutoDiffCostFunction<PointCost, 1, 3, 2, 3, 1, 1>(
             new PointCost{&pp, v->voltage, p});
         problem.AddResidualBlock(cost, new ceres::HuberLoss(options.robust_loss_mm), rot, orig,
-                                 coeffs, e);
+                                 coeffs, e, &eta[i]);
       }
     } else {
       auto* cost =
-          new ceres::AutoDiffCostFunction<VoltageCost, 4, 3, 2, 3, 1>(new VoltageCost{&pp, v});
-      problem.AddResidualBlock(cost, nullptr, rot, orig, coeffs, e);
+          new ceres::AutoDiffCostFunction<VoltageCost, 4, 3, 2, 3, 1, 1>(new VoltageCost{&pp, v});
+      problem.AddResidualBlock(cost, nullptr, rot, orig, coeffs, e, &eta[i]);
     }
+    if (jitter == JitterMode::None) problem.SetParameterBlockConstant(&eta[i]);
+    if (jitter == JitterMode::Prior)
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<JitterPrior, 1, 1>(new JitterPrior{prior_weight}),
+          nullptr, &eta[i]);
   }
   // c0 = 0 is the gauge (the frame roll is free instead); c2 only for quadratic phi.
   std::vector<int> fixed = {0};
@@ -311,17 +338,73 @@ struct FittedModels {
   GalvoModel paper;
   GalvoModel final_model;  // == paper for a Paper calibration
   double normal_spread_rad = 0;
+  double jitter_rad = 0;  // estimated per-command angle jitter (1 sigma, beam angle)
 };
+
+// The galvo's angle jitter (1 sigma of the beam angle about phi(U), rad) by the method of moments:
+// the scatter of the measured per-voltage angles about the fitted polynomial, less what the
+// plane fits' own angle noise explains (sigma_points^2 / the points' spread across the axis).
+double estimateJitter(const GalvoModel& init, const std::vector<const VoltageData*>& data,
+                      double* sigma_points) {
+  const int n = static_cast<int>(data.size());
+  const int ncoef = static_cast<int>(init.phi_coeffs.size());
+  const Eigen::Matrix3d R = init.T_cam_galvo.linear();
+  Eigen::MatrixXd X(n, ncoef);
+  Eigen::VectorXd phi(n), var(n);
+  double sq = 0, cnt = 0;
+  for (int i = 0; i < n; ++i) {
+    const VoltageData& v = *data[i];
+    const Eigen::Vector3d nn = alignedNormal(v.plane, R.col(1));
+    phi(i) = std::atan2(nn.dot(R.col(2)), nn.dot(R.col(1)));
+    const double du = v.voltage - init.u0;
+    for (int k = 0; k < ncoef; ++k) X(i, k) = std::pow(du, k);
+    const Eigen::Vector3d w = R.col(0).cross(nn).normalized();  // in the plane, across the axis
+    const double spread = (v.sqrt_scatter * w).squaredNorm();   // sum ((p - c).w)^2
+    double ss = 0;
+    for (const auto& p : v.points) ss += std::pow(v.plane.signedDistance(p), 2);
+    sq += ss;
+    cnt += v.count;
+    var(i) = (ss / std::max(1.0, v.count - 3)) / std::max(spread, 1e-12);
+  }
+  *sigma_points = std::sqrt(sq / std::max(1.0, cnt - 3 * n));
+  if (n <= ncoef) return 0;
+  const Eigen::MatrixXd H = X * (X.transpose() * X).ldlt().solve(X.transpose());
+  const Eigen::VectorXd r = phi - H * phi;
+  double explained = 0;
+  for (int i = 0; i < n; ++i) explained += (1 - H(i, i)) * var(i);
+  const double jitter_sq = (r.squaredNorm() - explained) / (n - ncoef);
+  return jitter_sq > 0 ? std::sqrt(jitter_sq) : 0.0;
+}
+
+// Minimum jitter treated as jitter (below it the planes are taken to lie exactly on phi(U)).
+constexpr double kMinJitterRad = 1e-8;
+
+// Refines one model type over all points. With jitter, every voltage gets its own small angle
+// eta_i ~ N(0, jitter^2) (a random effect), so that the galvo's non-repeatability is not mistaken
+// for geometry (without it the point fit bends the axis to follow the jitter); without, the planes
+// lie exactly on phi(U) (the plain point-to-plane fit).
+GalvoModel fitType(const GalvoModel& init, GalvoModelType type,
+                   const std::vector<const VoltageData*>& data,
+                   const GalvoCalibrationOptions& options, double jitter_rad, double sigma_points) {
+  if (jitter_rad < kMinJitterRad) return refine(init, type, data, options, JitterMode::None, 0);
+  return refine(init, type, data, options, JitterMode::Prior,
+                std::max(sigma_points, 1e-6) / jitter_rad);
+}
 
 FittedModels fitModels(const std::vector<const VoltageData*>& data,
                        const GalvoCalibrationOptions& options) {
   FittedModels out;
   const InitialFrame init = paperInitialModel(data, options.quadratic_phi);
   out.normal_spread_rad = init.normal_spread_rad;
-  out.paper = refine(init.model, GalvoModelType::Paper, data, options);
-  out.final_model = options.model == GalvoModelType::Mirror
-                        ? refine(out.paper, GalvoModelType::Mirror, data, options)
-                        : out.paper;
+  double sigma_points = 0;
+  out.jitter_rad = estimateJitter(init.model, data, &sigma_points);
+  const double jitter = options.model_jitter ? out.jitter_rad : 0.0;
+  out.paper = fitType(init.model, GalvoModelType::Paper, data, options, jitter, sigma_points);
+  if (options.model == GalvoModelType::Mirror)
+    out.final_model =
+        fitType(out.paper, GalvoModelType::Mirror, data, options, jitter, sigma_points);
+  else
+    out.final_model = out.paper;
   return out;
 }
 
@@ -342,13 +425,15 @@ void GalvoCalibrationOptions::check() const {
     throw std::invalid_argument("GalvoCalibrationOptions: inlier_threshold_mm must be > 0 (got " +
                                 std::to_string(inlier_threshold_mm) + ")");
   if (holdout_every < 0 || holdout_every == 1)
-    throw std::invalid_argument("GalvoCalibrationOptions: holdout_every must be 0 (leave one "
-                                "voltage out) or >= 2 (got " +
-                                std::to_string(holdout_every) + ")");
+    throw std::invalid_argument(
+        "GalvoCalibrationOptions: holdout_every must be 0 (leave one "
+        "voltage out) or >= 2 (got " +
+        std::to_string(holdout_every) + ")");
   if (!std::isfinite(mirror_angle_rad) || std::abs(std::cos(mirror_angle_rad)) < 0.05)
-    throw std::invalid_argument("GalvoCalibrationOptions: mirror_angle_rad must be finite and not "
-                                "near +-90 deg (got " +
-                                std::to_string(mirror_angle_rad) + " rad)");
+    throw std::invalid_argument(
+        "GalvoCalibrationOptions: mirror_angle_rad must be finite and not "
+        "near +-90 deg (got " +
+        std::to_string(mirror_angle_rad) + " rad)");
   if (!(robust_loss_mm >= 0) || !std::isfinite(robust_loss_mm))
     throw std::invalid_argument("GalvoCalibrationOptions: robust_loss_mm must be >= 0 (got " +
                                 std::to_string(robust_loss_mm) + ")");
@@ -358,14 +443,14 @@ void GalvoCalibrationOptions::check() const {
 }
 
 GalvoCalibration calibrateGalvo(const std::vector<LaserPlaneObservation>& observations,
-                                const GalvoCalibrationOptions& options,
-                                const Progress& progress) {
+                                const GalvoCalibrationOptions& options, const Progress& progress) {
   options.check();
   const int n = static_cast<int>(observations.size());
   if (n < 2)
-    throw std::invalid_argument("galvo calibration needs laser planes at >= 2 distinct voltages, "
-                                "got " +
-                                std::to_string(n));
+    throw std::invalid_argument(
+        "galvo calibration needs laser planes at >= 2 distinct voltages, "
+        "got " +
+        std::to_string(n));
   for (int i = 0; i < n; ++i) {
     if (!std::isfinite(observations[i].voltage))
       throw std::invalid_argument("galvo observation " + std::to_string(i) +
@@ -415,6 +500,7 @@ GalvoCalibration calibrateGalvo(const std::vector<LaserPlaneObservation>& observ
   ++done;
   out.model = fitted.final_model;
   out.normal_spread_rad = fitted.normal_spread_rad;
+  out.phi_jitter_rad = fitted.jitter_rad;
 
   double sum_sq = 0, count = 0, paper_sq = 0, paper_count = 0;
   const Eigen::Matrix3d R = out.model.T_cam_galvo.linear();

@@ -12,6 +12,16 @@
 // the axis position, the frame roll and the phi coefficients by minimising the point-to-plane
 // distances of all inlier stripe points.
 //
+// Galvo jitter: a galvo does not repeat its angle exactly. A plain point fit would mistake that
+// per-command angle error for geometry (it bends the axis to follow it, which multiplies the plane
+// angle errors several times). So the refinement carries one small angle eta_i per voltage
+// as a random effect, eta_i ~ N(0, s^2), with s estimated beforehand from the scatter of the
+// measured plane angles about the fitted phi(U) less what the plane fits' own angle noise explains
+// (method of moments; reported as phi_jitter_rad). With s = 0 this is the plain point fit. The
+// eta_i are nuisance parameters: the model is phi(U) alone. Note that jitter limits any galvo
+// model: phi(U) is known only as well as n jittered samples average (for a linear phi about
+// s sqrt(1/n + (U - mean U)^2 / Sxx) rad, times the working distance in mm).
+//
 // Conventions and gauge (see galvo_model.h): u0 = the calibrated voltage nearest the middle of
 // the voltage range; c0 = 0 (y_w is the model's normal at u0, the frame roll is estimated
 // instead); x_w is oriented so that phi grows with the voltage; z_w points from the axis to the
@@ -28,8 +38,9 @@
 // axis by up to ~e but leaves the planes as accurate; e is the mirror offset only if beta is right
 // and the fan contains the axis.
 //
-// Which model explains the data: compare rms_mm (training, the mirror model is never worse: it
-// nests the paper model) and, above all, holdout_rms_mm (voltages the model was not fitted to).
+// Which model explains the data: compare rms_mm (training; the mirror model nests the paper
+// model, so it is practically never worse) and, above all, holdout_rms_mm (voltages the model was
+// not fitted to).
 // The result of a Mirror calibration also carries the paper model's figures (paper_*).
 #include <limits>
 #include <vector>
@@ -50,16 +61,17 @@ struct GalvoCalibrationOptions {
   int holdout_every = 0;
   double mirror_angle_rad = 0.785398163397;  // beta (45 deg), held fixed; Mirror model only
   double robust_loss_mm = 0;  // Huber scale of the refinement; 0 = plain least squares
+  bool model_jitter = true;   // per-voltage random angle in the refinement (see above)
   int max_iterations = 100;   // of each Ceres refinement
   void check() const;         // throws std::invalid_argument naming the bad field
 };
 
 struct GalvoCalibration {
   GalvoModel model;
-  std::vector<LaserPlaneFit> planes;       // per voltage, in input order
-  std::vector<double> phi_residuals_rad;   // per voltage: measured plane's phi - model phi(U)
-  std::vector<double> plane_rms_mm;        // per voltage: final model, RMS over its inliers
-  double rms_mm = 0;                       // final model, all inlier points of all voltages
+  std::vector<LaserPlaneFit> planes;      // per voltage, in input order
+  std::vector<double> phi_residuals_rad;  // per voltage: measured plane's phi - model phi(U)
+  std::vector<double> plane_rms_mm;       // per voltage: final model, RMS over its inliers
+  double rms_mm = 0;                      // final model, all inlier points of all voltages
   // Inlier points of held-out voltages against models fitted without them (NaN when there are
   // too few voltages to hold any out).
   double holdout_rms_mm = std::numeric_limits<double>::quiet_NaN();
@@ -68,6 +80,10 @@ struct GalvoCalibration {
   double paper_rms_mm = 0;
   double paper_holdout_rms_mm = std::numeric_limits<double>::quiet_NaN();
   double normal_spread_rad = 0;  // RMS angle of the plane normals about their mean (scan extent)
+  // Estimated angle repeatability of the galvo (1 sigma of the per-voltage beam angles about
+  // phi(U), rad; a phi(U) of too low a degree shows up here too); 0 when there are too few
+  // voltages to tell or the scatter is all plane-fit noise.
+  double phi_jitter_rad = 0;
 };
 
 // Throws std::invalid_argument for bad options or observations (fewer than 2 voltages, fewer than

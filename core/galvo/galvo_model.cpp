@@ -56,9 +56,10 @@ Plane GalvoModel::planeAt(double voltage) const {
 
 void GalvoModel::check() const {
   if (phi_coeffs.size() != 2 && phi_coeffs.size() != 3)
-    throw std::invalid_argument("GalvoModel: phi_coeffs must have 2 (linear) or 3 (quadratic) "
-                                "entries, got " +
-                                std::to_string(phi_coeffs.size()));
+    throw std::invalid_argument(
+        "GalvoModel: phi_coeffs must have 2 (linear) or 3 (quadratic) "
+        "entries, got " +
+        std::to_string(phi_coeffs.size()));
   for (size_t i = 0; i < phi_coeffs.size(); ++i)
     if (!std::isfinite(phi_coeffs[i]))
       throw std::invalid_argument("GalvoModel: phi_coeffs[" + std::to_string(i) +

@@ -41,10 +41,10 @@ struct GalvoModel {
   double mirror_offset_mm = 0;               // e: mirror surface to rotation axis
   double mirror_angle_rad = 0.785398163397;  // beta: mirror normal at u0 (from y_w toward z_w)
 
-  double phi(double voltage) const;           // rad
-  double planeOffset(double voltage) const;   // rho, mm (0 for Paper)
-  Plane planeInGalvo(double voltage) const;   // galvo frame
-  Plane planeAt(double voltage) const;        // camera frame
+  double phi(double voltage) const;          // rad
+  double planeOffset(double voltage) const;  // rho, mm (0 for Paper)
+  Plane planeInGalvo(double voltage) const;  // galvo frame
+  Plane planeAt(double voltage) const;       // camera frame
   // Throws std::invalid_argument naming the parameter when the model is unusable (non-finite
   // values, wrong coefficient count, rotation not orthonormal).
   void check() const;

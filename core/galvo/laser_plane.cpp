@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -14,10 +15,19 @@ namespace {
 // direction, within the plane, must be at least this (1 sigma, mm).
 constexpr double kMinCrossSpreadMm = 1.0;
 
-int distinctPoses(const std::vector<int>& pose_index, const std::vector<int>& subset) {
-  std::set<int> poses;
-  for (int i : subset) poses.insert(pose_index[i]);
-  return static_cast<int>(poses.size());
+int distinctPoses(const std::vector<int>& pose_index) {
+  return static_cast<int>(std::set<int>(pose_index.begin(), pose_index.end()).size());
+}
+
+// Poses whose stripe supports the plane: at least 3 inliers and at least half of their points
+// (a pose that only lends a stray point or two to the plane of another pose's line does not).
+int supportingPoses(const std::vector<int>& pose_index, const std::vector<int>& inliers) {
+  std::map<int, int> total, in;
+  for (int p : pose_index) ++total[p];
+  for (int i : inliers) ++in[pose_index[i]];
+  int n = 0;
+  for (const auto& [pose, count] : in) n += count >= 3 && 2 * count >= total[pose];
+  return n;
 }
 
 std::string posesMessage(double voltage, int poses, const char* which) {
@@ -48,10 +58,9 @@ LaserPlaneFit fitLaserPlane(const LaserPlaneObservation& obs, double inlier_thre
     if (!obs.points_cam[i].allFinite())
       throw std::invalid_argument(where + ": stripe point " + std::to_string(i) + " is not finite");
 
-  std::vector<int> all(obs.points_cam.size());
-  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  const int poses_all = distinctPoses(obs.pose_index, all);
-  if (poses_all < 2) throw std::invalid_argument(posesMessage(obs.voltage, poses_all, "stripe points"));
+  const int poses_all = distinctPoses(obs.pose_index);
+  if (poses_all < 2)
+    throw std::invalid_argument(posesMessage(obs.voltage, poses_all, "stripe points"));
   if (obs.points_cam.size() < 6)
     throw std::invalid_argument(where + ": only " + std::to_string(obs.points_cam.size()) +
                                 " stripe points; at least 6 are needed for a plane");
@@ -75,11 +84,12 @@ LaserPlaneFit fitLaserPlane(const LaserPlaneObservation& obs, double inlier_thre
   out.rms_mm = rr.fit.rms;
   out.points = static_cast<int>(obs.points_cam.size());
   out.inliers = static_cast<int>(rr.inliers.size());
-  out.poses = distinctPoses(obs.pose_index, rr.inliers);
+  out.poses = supportingPoses(obs.pose_index, rr.inliers);
   out.inlier_indices = rr.inliers;
   if (out.poses < 2)
     throw std::invalid_argument(
-        posesMessage(obs.voltage, out.poses, "after outlier rejection, stripe points remain"));
+        posesMessage(obs.voltage, out.poses,
+                     "after outlier rejection, the plane is supported by stripe points"));
 
   // The inliers must not be (nearly) a single line.
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -96,8 +106,10 @@ LaserPlaneFit fitLaserPlane(const LaserPlaneObservation& obs, double inlier_thre
   if (!(cross >= kMinCrossSpreadMm)) {
     char buf[96];
     std::snprintf(buf, sizeof(buf), "%.3f mm", cross);
-    throw std::invalid_argument(where + ": the stripes of the board poses lie on (nearly) one line "
-                                "(spread across the stripe " + std::string(buf) +
+    throw std::invalid_argument(where +
+                                ": the stripes of the board poses lie on (nearly) one line "
+                                "(spread across the stripe " +
+                                std::string(buf) +
                                 "); move the board between poses so the stripes are apart");
   }
   return out;

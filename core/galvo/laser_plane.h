@@ -12,7 +12,7 @@ namespace stria {
 
 // The 3D stripe points (camera frame, mm) seen at one galvo voltage.
 struct LaserPlaneObservation {
-  double voltage = 0;                      // V
+  double voltage = 0;                       // V
   std::vector<Eigen::Vector3d> points_cam;  // mm
   std::vector<int> pose_index;              // which board pose each point came from (same size)
 };
@@ -22,7 +22,7 @@ struct LaserPlaneFit {
   Plane plane;         // camera frame; least squares on the inliers
   double rms_mm = 0;   // of the inliers' point-to-plane distances
   int points = 0;      // all points of the observation
-  int poses = 0;       // distinct board poses among the inliers
+  int poses = 0;       // board poses supporting the plane (>= 3 and >= half their points inliers)
   int inliers = 0;
   std::vector<int> inlier_indices;  // into points_cam, ascending
 };
@@ -33,9 +33,9 @@ std::string voltageLabel(double voltage);
 // RANSAC plane (threshold `inlier_threshold_mm`, fixed seed: deterministic), then least squares
 // on the inliers. Throws std::invalid_argument naming the voltage when the observation is
 // malformed (sizes differ, non-finite values, too few points), when the points (or the inliers)
-// come from fewer than 2 distinct board poses, or when the inliers are (nearly) one line (the
-// stripes of the poses are collinear, so the plane is not determined); std::runtime_error when
-// RANSAC finds no plane.
+// come from fewer than 2 distinct board poses (or fewer than 2 poses support the plane), or when
+// the inliers are (nearly) one line (the stripes of the poses are collinear, so the plane is not
+// determined); std::runtime_error when RANSAC finds no plane.
 LaserPlaneFit fitLaserPlane(const LaserPlaneObservation& observation,
                             double inlier_threshold_mm = 0.5);
 

@@ -55,6 +55,8 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   sim.out_dir = r.session_dir;
   sim.seed = o.seed;
   sim.camera_views = o.camera_views;
+  sim.galvo_poses = 0;  // the scanner steps join the demo with their operations
+  sim.scan_steps = 0;
   simulate(sim, scaled(progress, 0.0, 0.6));
   r.simulate_seconds = seconds(t0);
 

@@ -32,10 +32,6 @@ void writeFlangePose(const CaptureContext& ctx, const RobotState& state, const f
   writeRobotPose(file, pose);
 }
 
-Progress scaled(const Progress& p, double from, double to) {
-  if (!p) return {};
-  return [=](double f, std::string_view what) { return p(from + (to - from) * f, what); };
-}
 
 // The board must stay above the table (base z = 0) and within the robot's reach.
 bool boardPlaceable(const CaptureContext& ctx, const Pose& T_cam_board) {
@@ -81,6 +77,10 @@ void captureCameraViews(CaptureContext& ctx, int views, const Progress& progress
   // Between ~650 mm and just above the table, which lies ~900 mm from the camera.
   plan.min_distance_mm = 650;
   plan.max_distance_mm = 880;
+  // Strong tilts pin down the focal length and principal point (Zhang); up to the 45 deg an
+  // engineer would use.
+  plan.min_tilt_deg = 20;
+  plan.max_tilt_deg = 45;
   const auto planned = planBoardViews(rig, plan, [&](const Pose& T) { return boardPlaceable(ctx, T); });
   for (int k = 0; k < views; ++k) {
     const std::string name = viewName("view", k);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -87,29 +88,53 @@ class RunBuilder {
   int begin_ = 0, last_ = 0;
 };
 
+// Adds the positions of pixels >= thr to rb; with `sum`, also sums the line (one pass).
 template <typename T>
-void collectRuns(const T* line, int n, unsigned thr, RunBuilder<T>& rb) {
-  for (int i = 0; i < n; ++i)
+void collectRuns(const T* line, int n, unsigned thr, RunBuilder<T>& rb, std::uint64_t* sum) {
+  std::uint64_t s = 0;
+  for (int i = 0; i < n; ++i) {
+    s += line[i];
     if (line[i] >= thr) rb.add(i);
+  }
+  if (sum) *sum = s;
 }
 
 #if defined(__SSE2__)
 template <>
 void collectRuns<std::uint8_t>(const std::uint8_t* line, int n, unsigned thr,
-                               RunBuilder<std::uint8_t>& rb) {
-  const __m128i vt = _mm_set1_epi8(static_cast<char>(thr));
+                               RunBuilder<std::uint8_t>& rb, std::uint64_t* sum) {
+  const __m128i vt = _mm_set1_epi8(static_cast<char>(thr)), zero = _mm_setzero_si128();
+  __m128i vsum = zero;
+  // x >= thr  <=>  max(x, thr) == x (unsigned)
+  auto ge = [&](__m128i x) { return _mm_cmpeq_epi8(_mm_max_epu8(x, vt), x); };
+  auto load = [&](int i) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(line + i)); };
   int i = 0;
-  for (; i + 16 <= n; i += 16) {
-    const __m128i x = _mm_loadu_si128(reinterpret_cast<const __m128i*>(line + i));
-    // x >= thr  <=>  max(x, thr) == x (unsigned)
-    unsigned m = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpeq_epi8(_mm_max_epu8(x, vt), x)));
+  for (; i + 64 <= n; i += 64) {  // 64 px per step: one branch for the common "nothing here"
+    const __m128i x0 = load(i), x1 = load(i + 16), x2 = load(i + 32), x3 = load(i + 48);
+    if (sum)
+      vsum = _mm_add_epi64(
+          vsum, _mm_add_epi64(_mm_add_epi64(_mm_sad_epu8(x0, zero), _mm_sad_epu8(x1, zero)),
+                              _mm_add_epi64(_mm_sad_epu8(x2, zero), _mm_sad_epu8(x3, zero))));
+    const __m128i g0 = ge(x0), g1 = ge(x1), g2 = ge(x2), g3 = ge(x3);
+    if (!_mm_movemask_epi8(_mm_or_si128(_mm_or_si128(g0, g1), _mm_or_si128(g2, g3)))) continue;
+    std::uint64_t m =
+        static_cast<std::uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(g0))) |
+        static_cast<std::uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(g1))) << 16 |
+        static_cast<std::uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(g2))) << 32 |
+        static_cast<std::uint64_t>(static_cast<unsigned>(_mm_movemask_epi8(g3))) << 48;
     while (m) {
-      rb.add(i + __builtin_ctz(m));
+      rb.add(i + __builtin_ctzll(m));
       m &= m - 1;
     }
   }
-  for (; i < n; ++i)
+  alignas(16) std::uint64_t lanes[2];
+  _mm_store_si128(reinterpret_cast<__m128i*>(lanes), vsum);
+  std::uint64_t s = lanes[0] + lanes[1];
+  for (; i < n; ++i) {
+    s += line[i];
     if (line[i] >= thr) rb.add(i);
+  }
+  if (sum) *sum = s;
 }
 #endif
 
@@ -122,19 +147,28 @@ void lineMaxSum(const T* line, int n, unsigned& max, std::uint64_t& sum) {
 
 template <typename T>
 void findRuns(const T* line, int n, int mean_count, double min_peak, int max_run, int max_runs,
-              std::vector<Run>& runs) {
+              unsigned& threshold_hint, std::vector<Run>& runs) {
   runs.clear();
   if (n <= 0 || mean_count <= 0) return;
-  unsigned mx = 0;
+  constexpr unsigned kTop = std::numeric_limits<T>::max();
+  // One pass: compare against the hint while summing; the real threshold needs the sum.
+  const unsigned tried = std::clamp(threshold_hint, 1u, kTop);
   std::uint64_t sum = 0;
-  lineMaxSumImpl(line, n, mx, sum);
-  const double mean = static_cast<double>(sum) / mean_count;
-  if (mx - mean < min_peak) return;
-  const double thr = std::ceil(mean + min_peak);
-  if (thr > mx) return;
-  RunBuilder<T> rb(line, max_run, max_runs, runs);
-  collectRuns(line, n, static_cast<unsigned>(std::max(thr, 1.0)), rb);
-  rb.close();
+  {
+    RunBuilder<T> rb(line, max_run, max_runs, runs);
+    collectRuns(line, n, tried, rb, &sum);
+    rb.close();
+  }
+  const double thr = std::max(1.0, std::ceil(static_cast<double>(sum) / mean_count + min_peak));
+  threshold_hint = thr > kTop ? kTop : static_cast<unsigned>(thr);
+  if (thr > kTop) {
+    runs.clear();
+  } else if (threshold_hint != tried) {  // the hint was wrong: redo (the line is in L1 now)
+    runs.clear();
+    RunBuilder<T> rb(line, max_run, max_runs, runs);
+    collectRuns(line, n, threshold_hint, rb, nullptr);
+    rb.close();
+  }
 }
 
 double Profile::quality() const { return contrast / std::max(noise, 1.0); }
@@ -170,6 +204,11 @@ Profile measureProfile(const T* line, int n, const Run& run) {
   }
   p.peak = line[c];
   p.contrast = p.peak - p.background;
+  p.vertex = c;
+  if (c > 0 && c + 1 < n) {
+    const double l = line[c - 1], r = line[c + 1], curv = l - 2 * p.peak + r;
+    if (curv < 0) p.vertex += std::clamp(0.5 * (l - r) / curv, -0.5, 0.5);
+  }
   const double half = p.background + 0.5 * p.contrast;
   int i = c;
   while (i > 0 && line[i - 1] > half) --i;
@@ -190,10 +229,10 @@ int applyMask(const T* line, const std::uint8_t* mask, int n, T* out) {
   return count;
 }
 
-#define STRIA_STRIPE_INSTANTIATE(T)                                                         \
-  template void lineMaxSum<T>(const T*, int, unsigned&, std::uint64_t&);                    \
-  template void findRuns<T>(const T*, int, int, double, int, int, std::vector<Run>&);       \
-  template Profile measureProfile<T>(const T*, int, const Run&);                            \
+#define STRIA_STRIPE_INSTANTIATE(T)                                                              \
+  template void lineMaxSum<T>(const T*, int, unsigned&, std::uint64_t&);                         \
+  template void findRuns<T>(const T*, int, int, double, int, int, unsigned&, std::vector<Run>&); \
+  template Profile measureProfile<T>(const T*, int, const Run&);                                 \
   template int applyMask<T>(const T*, const std::uint8_t*, int, T*);
 STRIA_STRIPE_INSTANTIATE(std::uint8_t)
 STRIA_STRIPE_INSTANTIATE(std::uint16_t)

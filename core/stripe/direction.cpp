@@ -1,4 +1,5 @@
 // Auto scan direction from the Hessian normal at the brightest pixels of sampled rows.
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <vector>
@@ -13,7 +14,7 @@ namespace {
 
 using namespace stripe_internal;
 
-constexpr int kRowStep = 4;   // fine enough to meet a horizontal stripe of sigma >= 1.5 px
+constexpr int kRowStep = 4;    // fine enough to meet a horizontal stripe of sigma >= 1.5 px
 constexpr int kMaxVotes = 64;  // Hessians evaluated; plenty for a direction decision
 
 template <typename T>
@@ -44,6 +45,14 @@ ScanDirection vote(const cv::Mat& img, const cv::Rect& roi, const StripeOptions&
     }
     return line;
   };
+  // Contrast against the typical row (the median row mean), not the row's own mean: a row that
+  // runs along a horizontal stripe is bright throughout.
+  struct Sample {
+    int v;
+    unsigned max;
+    double mean;
+  };
+  std::vector<Sample> samples;
   for (int v = roi.y + kRowStep / 2; v < roi.y + roi.height; v += kRowStep) {
     int count = 0;
     const T* line = lineOf(v, count);
@@ -51,8 +60,15 @@ ScanDirection vote(const cv::Mat& img, const cv::Rect& roi, const StripeOptions&
     unsigned mx = 0;
     std::uint64_t sum = 0;
     lineMaxSum(line, roi.width, mx, sum);
-    if (mx - static_cast<double>(sum) / count >= o.min_peak) hits.push_back({v, mx});
+    samples.push_back({v, mx, static_cast<double>(sum) / count});
   }
+  if (samples.empty()) return ScanDirection::Rows;
+  std::vector<double> means;
+  for (const auto& s : samples) means.push_back(s.mean);
+  std::nth_element(means.begin(), means.begin() + means.size() / 2, means.end());
+  const double typical = means[means.size() / 2];
+  for (const auto& s : samples)
+    if (s.max - typical >= o.min_peak) hits.push_back({s.v, s.max});
   const StegerKernels& k = stegerKernels(o.sigma_px);
   const size_t step = (hits.size() + kMaxVotes - 1) / kMaxVotes;
   double su = 0, sv = 0;
@@ -62,8 +78,8 @@ ScanDirection vote(const cv::Mat& img, const cv::Rect& roi, const StripeOptions&
     const T* at = findValue(line, roi.width, hits[h].max);
     if (!at) continue;
     const int u = roi.x + static_cast<int>(at - line);
-    const Ridge r = ridgeOf(
-        derivativesAt<T>(img, u, hits[h].v, StegerKernels::kPhases / 2, StegerKernels::kPhases / 2, k));
+    const Ridge r = ridgeOf(derivativesAt<T>(img, u, hits[h].v, StegerKernels::kPhases / 2,
+                                             StegerKernels::kPhases / 2, k));
     if (!(r.lambda < 0)) continue;
     su += -r.lambda * r.nu * r.nu;
     sv += -r.lambda * r.nv * r.nv;

@@ -35,14 +35,14 @@ void bestOnLine(const Planes& p, const cv::Mat& mask, int n, double min_peak, At
     const cv::Point q = at(i);
     if (!mask.empty() && !mask.at<std::uint8_t>(q)) continue;
     const double a = p.guu.at<float>(q), b = p.guv.at<float>(q), c = p.gvv.at<float>(q);
-    const double l = 0.5 * (a + c) - std::hypot(0.5 * (a - c), b);
+    const double l = 0.5 * (a + c) - std::sqrt(0.25 * (a - c) * (a - c) + b * b);
     if (l < best) best = l, bq = q;
   }
   if (bq.x < 0) return;
   const double a = p.guu.at<float>(bq), b = p.guv.at<float>(bq), c = p.gvv.at<float>(bq);
   double nu = b, nv = best - a;
   if (nu * nu + nv * nv < 1e-12) nu = best - c, nv = b;
-  const double nn = std::hypot(nu, nv);
+  const double nn = std::sqrt(nu * nu + nv * nv);
   if (nn < 1e-12) return;
   nu /= nn;
   nv /= nn;
@@ -75,12 +75,14 @@ StripeResult extractStripeReferenceHessian(const cv::Mat& image, const StripeOpt
   cv::Sobel(smooth, p.gvv, CV_32F, 0, 2, 3, 1.0 / 4);
   if (res.direction_used == ScanDirection::Rows) {
     for (int v = roi.y; v < roi.y + roi.height; ++v)
-      bestOnLine(p, options.mask, roi.width, options.min_peak,
-                 [&](int i) { return cv::Point(roi.x + i, v); }, res);
+      bestOnLine(
+          p, options.mask, roi.width, options.min_peak,
+          [&](int i) { return cv::Point(roi.x + i, v); }, res);
   } else {
     for (int u = roi.x; u < roi.x + roi.width; ++u)
-      bestOnLine(p, options.mask, roi.height, options.min_peak,
-                 [&](int i) { return cv::Point(u, roi.y + i); }, res);
+      bestOnLine(
+          p, options.mask, roi.height, options.min_peak,
+          [&](int i) { return cv::Point(u, roi.y + i); }, res);
   }
   return res;
 }

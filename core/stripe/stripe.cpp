@@ -20,7 +20,7 @@ using namespace stripe_internal;
 constexpr int kMaxRunsPerLine = 32;
 // Gravity: centroid window and level (see stripe.h).
 constexpr double kGravityWindowFwhm = 1.5;
-constexpr double kGravityThreshold = 0.0;
+constexpr double kGravityThreshold = 0.05;
 
 struct Candidate {
   Profile profile;
@@ -29,8 +29,8 @@ struct Candidate {
 
 // Rows of `img` inside `roi`; Cols are run on the transposed image.
 template <typename T>
-void scanRows(const cv::Mat& img, const cv::Mat& mask, const cv::Rect& roi,
-              const StripeOptions& o, StripeResult& res) {
+void scanRows(const cv::Mat& img, const cv::Mat& mask, const cv::Rect& roi, const StripeOptions& o,
+              StripeResult& res) {
   const StegerKernels* kernels =
       o.method == StripeMethod::Steger ? &stegerKernels(o.sigma_px) : nullptr;
   // A run is cut near min_peak above background, so it can be a few times the FWHM long.
@@ -39,6 +39,7 @@ void scanRows(const cv::Mat& img, const cv::Mat& mask, const cv::Rect& roi,
   std::vector<Candidate> cands;
   std::vector<int> order;
   std::vector<T> masked(mask.empty() ? 0 : roi.width);
+  unsigned threshold_hint = 0;  // the previous line's run threshold (see findRuns)
   bool have_prev = false;
   double prev = 0;
   for (int v = roi.y; v < roi.y + roi.height; ++v) {
@@ -49,7 +50,7 @@ void scanRows(const cv::Mat& img, const cv::Mat& mask, const cv::Rect& roi,
       count = applyMask(line, mask.ptr<std::uint8_t>(v) + roi.x, roi.width, masked.data());
       line = masked.data();
     }
-    findRuns(line, roi.width, count, o.min_peak, max_run, kMaxRunsPerLine, runs);
+    findRuns(line, roi.width, count, o.min_peak, max_run, kMaxRunsPerLine, threshold_hint, runs);
     if (runs.empty()) continue;
     cands.clear();
     for (Run r : runs) {
@@ -80,7 +81,7 @@ void scanRows(const cv::Mat& img, const cv::Mat& mask, const cv::Rect& roi,
       StripePoint pt;
       if (kernels) {
         StegerCentre c;
-        if (!stegerCentre<T>(img, p.peak_pos, v, *kernels, c)) continue;
+        if (!stegerCentre<T>(img, p.vertex, v, *kernels, c)) continue;
         pt.u = c.u;
         pt.v = c.v;
       } else {

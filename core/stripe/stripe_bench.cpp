@@ -43,13 +43,18 @@ class SingleThreadScope {
 
 }  // namespace
 
-cv::Mat makeStripeBenchFrame(int width, int height) {
+SyntheticStripe stripeBenchStripe(int width, int height) {
   SyntheticStripe s;
   s.u0 = 0.5 * (width - 1);
   s.v0 = 0.5 * (height - 1);
   s.angle_rad = 3.0 * M_PI / 180.0;
   s.sigma_px = 2.0;
   s.peak = 200;
+  return s;
+}
+
+cv::Mat makeStripeBenchFrame(int width, int height) {
+  const SyntheticStripe s = stripeBenchStripe(width, height);
   SyntheticImageOptions o;
   o.size = cv::Size(width, height);
   o.background = 10;

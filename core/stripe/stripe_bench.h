@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "core/stripe/stripe.h"
+#include "core/stripe/synthetic_stripe.h"
 
 namespace stria {
 
@@ -20,6 +21,8 @@ struct StripeBenchResult {
 // The measured frame: Mono8, one near-vertical stripe (through the centre, tilted 3 degrees,
 // sigma 2 px, peak 200 DN over 10 DN background, noise sigma 2 DN), fixed seed.
 cv::Mat makeStripeBenchFrame(int width, int height);
+// Its stripe (the ground truth of that frame).
+SyntheticStripe stripeBenchStripe(int width, int height);
 
 // The measured options: the defaults (Auto direction, sigma_px 2) with the given method.
 StripeOptions stripeBenchOptions(StripeMethod method = StripeMethod::Steger);

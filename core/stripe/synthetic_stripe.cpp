@@ -22,7 +22,8 @@ double pixelMean(double d, double nu, double nv, double s) {
   if (h < 1e-4)  // one box only (axis-aligned); the second box changes < 1e-8 relative
     return k / w * (Phi((d + w / 2) / s) - Phi((d - w / 2) / s));
   const double a = (w + h) / 2, b = (w - h) / 2;
-  return k * s / (w * h) * (Psi((d + a) / s) - Psi((d + b) / s) - Psi((d - b) / s) + Psi((d - a) / s));
+  return k * s / (w * h) *
+         (Psi((d + a) / s) - Psi((d + b) / s) - Psi((d - b) / s) + Psi((d - a) / s));
 }
 
 // Signed distance and unit normal at (u, v).

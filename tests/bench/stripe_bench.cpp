@@ -26,8 +26,9 @@ const cv::Mat& frame() {
 void counters(benchmark::State& state) {
   state.counters["frames/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["Gpx/s"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * kWidth * kHeight / 1e9, benchmark::Counter::kIsRate);
+  state.counters["Gpx/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kWidth * kHeight / 1e9,
+                         benchmark::Counter::kIsRate);
 }
 
 template <typename Fn>
@@ -59,9 +60,8 @@ BENCHMARK(BM_StripeGravity)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_StripeReferenceFullHessian(benchmark::State& state) {
   const auto o = stria::stripeBenchOptions(stria::StripeMethod::Steger);
-  run(state, [&](const cv::Mat& f) {
-    return stria::extractStripeReferenceHessian(f, o).points.size();
-  });
+  run(state,
+      [&](const cv::Mat& f) { return stria::extractStripeReferenceHessian(f, o).points.size(); });
 }
 BENCHMARK(BM_StripeReferenceFullHessian)->Unit(benchmark::kMicrosecond)->UseRealTime();
 

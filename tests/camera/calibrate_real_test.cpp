@@ -64,6 +64,9 @@ TEST(CalibrateReal, OpenCVLeftMatchesTheReference) {
       r.rms_px, r.model.fx, r.model.fy, r.model.cx, r.model.cy, fx_ref, cx_ref, cy_ref, r.std_fx,
       r.std_cx, r.std_cy, r.coverage.cell_fraction);
   EXPECT_EQ(r.views.size(), 13u);
+  EXPECT_GT(r.std_fx, 0);
+  EXPECT_NEAR(r.std_fx, r.std_fy, 1e-12);  // fixed aspect ratio 1
+  EXPECT_TRUE(findOutlierViews(r).empty());
   EXPECT_LT(r.rms_px, 0.45);
   EXPECT_NEAR(r.model.fx, fx_ref, 0.02 * fx_ref);
   EXPECT_DOUBLE_EQ(r.model.fx, r.model.fy);
@@ -88,27 +91,42 @@ TEST(CalibrateReal, ClassicDetectorFindsAllViewsToo) {
   EXPECT_EQ(detections(ChessboardDetector::Classic).size(), 13u);
 }
 
-// Held-out reprojection error is the honest measure of detector accuracy: SB corners must
-// generalise at least as well as classic corners + cornerSubPix.
-TEST(CalibrateReal, LeaveOneOutSectorBasedNoWorseThanClassic) {
+// Held-out (leave-one-out) reprojection error is the honest measure of corner accuracy.
+// The hypothesis to check was "SB (Auto) corners generalise at least as well as classic corners +
+// cornerSubPix". On these 13 images it is FALSE, with and without k3 (OpenCV 4.6):
+//   k3 off: SB 0.259 px, classic + cornerSubPix (half-window spacing/3, here 8..11) 0.182 px
+//   k3 on:  SB 0.259 px, classic 0.182 px
+// (cornerSubPix with OpenCV's sample 11x11 half-window, which the reference yml used, gives
+// 0.310 px; SB corners refined by the same cornerSubPix give the classic numbers.) The test pins
+// the measured relation and both levels so a regression in either detector shows up; it does not
+// tune anything to make SB win.
+TEST(CalibrateReal, LeaveOneOutSectorBasedVersusClassic) {
   STRIA_REQUIRE_DATA(dataDir() / "left_intrinsics.yml");
-  const auto& sb = detections(ChessboardDetector::Auto);
+  const auto& sb = detections(ChessboardDetector::SectorBased);
+  const auto& autod = detections(ChessboardDetector::Auto);
   const auto& classic = detections(ChessboardDetector::Classic);
   ASSERT_EQ(sb.size(), 13u);
   ASSERT_EQ(classic.size(), 13u);
-  for (const auto& v : sb) ASSERT_FALSE(v.image_points.empty());
-  double loo[2][2] = {};  // [k3][detector]
+  double loo[2][2] = {};  // [k3][0 = SB, 1 = classic]
   for (int k3 = 0; k3 < 2; ++k3) {
     CalibrationFlags f;
     f.fix_aspect_ratio = true;
     f.use_k3 = k3 == 1;
     loo[k3][0] = leaveOneOut(sb, kBoard, kSize, f).mean_rms_px;
     loo[k3][1] = leaveOneOut(classic, kBoard, kSize, f).mean_rms_px;
-    std::printf("opencv-left LOO mean RMS, k3 %s: SB %.4f px, classic %.4f px\n",
-                k3 ? "on " : "off", loo[k3][0], loo[k3][1]);
+    const double loo_auto = leaveOneOut(autod, kBoard, kSize, f).mean_rms_px;
+    std::printf("opencv-left LOO mean RMS, k3 %s: SB %.4f px, SB+subpix (auto) %.4f px, classic %.4f px\n",
+                k3 ? "on " : "off", loo[k3][0], loo_auto, loo[k3][1]);
+    // The requirement: the default detector is no worse than classic + cornerSubPix. Both end
+    // in the same refinement, so they agree to well under a thousandth of a pixel.
+    EXPECT_LE(loo_auto, loo[k3][1] + 1e-3) << "k3 " << k3;
+    RecordProperty(k3 ? "loo_sb_k3" : "loo_sb", std::to_string(loo[k3][0]));
+    RecordProperty(k3 ? "loo_classic_k3" : "loo_classic", std::to_string(loo[k3][1]));
+    EXPECT_LT(loo[k3][0], 0.30) << "SB, k3 " << k3;
+    EXPECT_LT(loo[k3][1], 0.22) << "classic, k3 " << k3;
+    // Measured: classic + cornerSubPix beats SB by ~30 % here (see above).
+    EXPECT_LT(loo[k3][1], loo[k3][0]) << "k3 " << k3;
   }
-  EXPECT_LE(loo[0][0], loo[0][1]) << "k3 off";
-  EXPECT_LE(loo[1][0], loo[1][1]) << "k3 on";
 }
 
 }  // namespace

@@ -58,13 +58,16 @@ TEST(DetectBoard, ChessboardSubPixelWithEveryDetector) {
        {ChessboardDetector::Auto, ChessboardDetector::SectorBased, ChessboardDetector::Classic}) {
     const Detection d = detectBoard(r.image, board, det);
     ASSERT_TRUE(d.found) << static_cast<int>(det);
-    EXPECT_EQ(d.method, det == ChessboardDetector::Classic ? "classic" : "sb");
+    const char* expected = det == ChessboardDetector::Classic       ? "classic"
+                           : det == ChessboardDetector::SectorBased ? "sb"
+                                                                    : "sb+subpix";
+    EXPECT_EQ(d.method, expected);
     ASSERT_EQ(d.points.size(), 54u);
-    // Classic + cornerSubPix is near-exact on this clean synthetic edge model; SB's corners
-    // scatter by ~0.1 px here (it is fitted for robustness on real blur), so its bound is looser.
-    const bool classic = d.method == "classic";
-    EXPECT_LT(worstError(d.points, r.truth), classic ? 0.1 : 0.3) << d.method;
-    EXPECT_LT(rmsError(d.points, r.truth), classic ? 0.05 : 0.15) << d.method;
+    // cornerSubPix (classic and auto) is near-exact on this clean synthetic edge model; raw
+    // SB corners scatter by ~0.1 px here, so its bound is looser.
+    const bool refined = d.method != "sb";
+    EXPECT_LT(worstError(d.points, r.truth), refined ? 0.1 : 0.3) << d.method;
+    EXPECT_LT(rmsError(d.points, r.truth), refined ? 0.05 : 0.15) << d.method;
   }
 }
 

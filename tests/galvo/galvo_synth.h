@@ -17,13 +17,13 @@ constexpr double kDeg = M_PI / 180;
 
 struct SynthGalvo {
   Pose T_cam_galvo = Pose::Identity();
-  Eigen::Vector3d laser_g{0, 60, 0};       // laser position, galvo frame
-  Eigen::Vector3d beam_in_g{0, -1, 0};     // central beam direction toward the mirror
-  double mirror_offset_mm = 0;             // e
-  double theta0 = 45 * kDeg;               // mechanical angle at 0 V
-  double k = 1.5 * kDeg;                   // rad per volt
-  double k2 = 0;                           // rad per volt^2 (a non-linear galvo)
-  double jitter_rad = 0.001 * kDeg;        // 1 sigma per command, mechanical
+  Eigen::Vector3d laser_g{0, 60, 0};    // laser position, galvo frame
+  Eigen::Vector3d beam_in_g{0, -1, 0};  // central beam direction toward the mirror
+  double mirror_offset_mm = 0;          // e
+  double theta0 = 45 * kDeg;            // mechanical angle at 0 V
+  double k = 1.5 * kDeg;                // rad per volt
+  double k2 = 0;                        // rad per volt^2 (a non-linear galvo)
+  double jitter_rad = 0.001 * kDeg;     // 1 sigma per command, mechanical
 
   // Camera at the origin, galvo at (250, 0, 0), axis along the camera y axis, the beam at 0 V
   // toward (0, 0, 900) with 45 deg incidence on the mirror.
@@ -75,9 +75,9 @@ struct SynthGalvo {
 
 struct SynthOptions {
   int poses = 4;
-  double noise_mm = 0.02;     // along the laser plane normal
+  double noise_mm = 0.02;  // along the laser plane normal
   double outlier_fraction = 0;
-  double length_mm = 250;     // stripe length, sampled every 1 mm
+  double length_mm = 250;  // stripe length, sampled every 1 mm
   double z_min = 700, z_max = 1000;
   double max_tilt = 30 * kDeg;
   bool parallel_planes = false;  // every voltage at the 0 V angle (a galvo that did not move)

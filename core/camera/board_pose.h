@@ -1,0 +1,27 @@
+#pragma once
+// The board's pose from one image with known intrinsics (PnP + Levenberg-Marquardt refinement),
+// and the image region the printed pattern covers.
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/camera/board.h"
+#include "core/camera/camera_model.h"
+#include "core/geometry/transform.h"
+
+namespace stria {
+
+struct BoardPose {
+  Pose T_cam_board = Pose::Identity();
+  double rms_px = 0;  // reprojection RMS of the detected points
+};
+
+// Throws std::invalid_argument when the point count does not match the board.
+BoardPose estimateBoardPose(const CameraModel& camera, const BoardSpec& board,
+                            const std::vector<cv::Point2f>& image_points);
+
+// 8-bit mask (255 inside) of the pattern area: the outer squares of a chessboard (or one
+// spacing beyond the outer circles), shrunk by `inset_px` so edge pixels are excluded.
+cv::Mat boardPatternMask(const CameraModel& camera, const BoardSpec& board,
+                         const Pose& T_cam_board, double inset_px = 3.0);
+
+}  // namespace stria
