@@ -1,5 +1,7 @@
 #include "core/io/calibration_file.h"
 
+#include "core/io/galvo_section.h"
+
 #include "core/io/atomic_write.h"
 #include "core/io/yaml_util.h"
 #include "stria/version.h"
@@ -122,6 +124,7 @@ void writeCalibration(const std::filesystem::path& path, const RigCalibration& r
     writeYamlString(fs, "software_version", software);
     writeYamlString(fs, "created_at", created);
     if (rig.camera) writeCameraSection(fs, *rig.camera);
+    if (rig.galvo) writeGalvoSection(fs, *rig.galvo);
   });
 }
 
@@ -143,6 +146,7 @@ RigCalibration readCalibration(const std::filesystem::path& path) {
   rig.software_version = top.getString("software_version", "");
   rig.created_at = top.getString("created_at", "");
   if (top.has("camera")) rig.camera = readCameraSection(top.getMap("camera"));
+  if (top.has("galvo")) rig.galvo = readGalvoSection(top.getMap("galvo"));
   return rig;
 }
 

@@ -13,6 +13,7 @@
 // later section (galvo, handeye, tool) is one more std::optional member plus a read/write pair in
 // calibration_file.cpp. Changing the meaning of an existing key needs a format_version bump.
 #include "core/camera/camera_model.h"
+#include "core/io/galvo_section.h"
 
 #include <array>
 #include <filesystem>
@@ -39,6 +40,7 @@ struct RigCalibration {
   std::string software_version;                    // empty: written as stria::kVersion
   std::string created_at;                          // ISO 8601 UTC; empty: written as now
   std::optional<CameraSection> camera;
+  std::optional<GalvoSection> galvo;
 };
 
 // Atomic write. Throws std::invalid_argument naming the field when a section holds an unusable

@@ -37,8 +37,10 @@ LaserSheet GalvoSim::command(double voltage) {
                             std::to_string(g.voltage_min) + ", " + std::to_string(g.voltage_max) +
                             "] V");
   double theta = mirrorAngle(g, voltage);
+  // The jitter is specified on the beam (as galvo datasheets' repeatability in optical angle);
+  // the mirror turns half as far.
   if (jitter_on_ && g.angle_jitter_deg > 0)
-    theta += std::normal_distribution<double>(0.0, g.angle_jitter_deg * M_PI / 180.0)(rng_);
+    theta += std::normal_distribution<double>(0.0, 0.5 * g.angle_jitter_deg * M_PI / 180.0)(rng_);
   last_angle_ = theta;
   return laserSheetAtAngle(rig_, theta);
 }

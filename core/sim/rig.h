@@ -39,7 +39,7 @@ struct SimGalvo {
   double angle_at_zero_deg = 45;  // mechanical mirror angle at 0 V
   double deg_per_volt = 1.0;      // mechanical degrees per volt (the beam turns twice as much)
   double voltage_min = -5, voltage_max = 5;
-  double angle_jitter_deg = 0.001;  // 1 sigma per command, mechanical
+  double angle_jitter_deg = 0.001;  // 1 sigma per command, of the beam (optical) angle
 };
 
 // A fan laser: emits from `origin_galvo_mm` toward the mirror along `direction_galvo`, fanned

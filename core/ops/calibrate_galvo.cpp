@@ -1,0 +1,167 @@
+#include "core/ops/calibrate_galvo.h"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+
+#include "core/camera/board_pose.h"
+#include "core/camera/detect.h"
+#include "core/io/calibration_file.h"
+#include "core/io/laser_capture.h"
+#include "core/io/session.h"
+
+namespace stria::ops {
+namespace fs = std::filesystem;
+
+void CalibrateGalvoOptions::check() const {
+  if (calib.empty()) throw std::invalid_argument("calibrate galvo: --calib is required");
+  if (session.empty()) throw std::invalid_argument("calibrate galvo: --session is required");
+  if (out.empty()) throw std::invalid_argument("calibrate galvo: --out is required");
+  if (!fs::exists(calib))
+    throw std::invalid_argument("calibrate galvo: calibration file '" + calib.string() + "' does not exist");
+  if (!fs::is_directory(session))
+    throw std::invalid_argument("calibrate galvo: session folder '" + session.string() + "' does not exist");
+  if (!(inlier_threshold_mm > 0))
+    throw std::invalid_argument("calibrate galvo: inlier threshold must be > 0");
+  stripe.check();
+}
+
+namespace {
+
+cv::Mat readImage(const fs::path& file) {
+  const cv::Mat image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+  if (image.empty()) throw std::runtime_error("'" + file.string() + "' is missing or not an image");
+  if (image.channels() != 1)
+    throw std::runtime_error("'" + file.string() + "' is not a mono image");
+  return image;
+}
+
+GalvoCalibration solve(const std::vector<LaserPlaneObservation>& obs, const CalibrateGalvoOptions& o,
+                       GalvoModelType model) {
+  GalvoCalibrationOptions g;
+  g.model = model;
+  g.quadratic_phi = o.quadratic_phi;
+  g.inlier_threshold_mm = o.inlier_threshold_mm;
+  return calibrateGalvo(obs, g);
+}
+
+}  // namespace
+
+CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
+                                               const Progress& progress) {
+  o.check();
+  const auto start = std::chrono::steady_clock::now();
+  RigCalibration calib = readCalibration(o.calib);
+  if (!calib.camera)
+    throw std::runtime_error("calibrate galvo: '" + o.calib.string() +
+                             "' has no camera section; run `stria calibrate camera` first");
+  const CameraModel& camera = calib.camera->model;
+  const SessionInfo info = readSessionInfo(o.session);
+  const BoardSpec board = BoardSpec::parse(info.board);
+  const auto poses = listIndexedFolders(o.session / kGalvoDir, kGalvoIndexFile);
+  if (poses.empty())
+    throw std::runtime_error("calibrate galvo: no galvo captures in '" +
+                             (o.session / kGalvoDir).string() + "' (pose folders with " +
+                             kGalvoIndexFile + ")");
+
+  CalibrateGalvoResult r;
+  std::map<double, LaserPlaneObservation> by_voltage;
+  for (size_t k = 0; k < poses.size(); ++k) {
+    const std::string pose_name = poses[k].filename().string();
+    reportProgress(progress, 0.8 * k / poses.size(), "galvo " + pose_name);
+    const LaserCaptureIndex index = readLaserCaptureIndex(poses[k] / kGalvoIndexFile);
+    if (index.laser_off.empty()) {
+      r.skipped_poses.push_back(pose_name + ": no laser-off image listed");
+      continue;
+    }
+    const cv::Mat off = readImage(poses[k] / index.laser_off);
+    if (off.cols != camera.width || off.rows != camera.height)
+      throw std::runtime_error("calibrate galvo: '" + (poses[k] / index.laser_off).string() +
+                               "' is " + std::to_string(off.cols) + "x" + std::to_string(off.rows) +
+                               " but the camera is calibrated for " + std::to_string(camera.width) +
+                               "x" + std::to_string(camera.height));
+    const Detection det = detectBoard(off, board);
+    if (!det.found) {
+      r.skipped_poses.push_back(pose_name + ": board " + board.toString() + " not found in " +
+                                index.laser_off);
+      continue;
+    }
+    const BoardPose bp = estimateBoardPose(camera, board, det.points);
+    const Eigen::Vector3d n = bp.T_cam_board.linear().col(2);
+    const Plane board_plane{n, -n.dot(bp.T_cam_board.translation())};
+    StripeOptions stripe = o.stripe;
+    stripe.mask = boardPatternMask(camera, board, bp.T_cam_board);
+    ++r.poses_used;
+    for (size_t i = 0; i < index.files.size(); ++i) {
+      GalvoImageReport rep;
+      rep.pose = pose_name;
+      rep.file = index.files[i];
+      rep.voltage = index.voltages[i];
+      const cv::Mat on = readImage(poses[k] / index.files[i]);
+      if (on.size() != off.size() || on.type() != off.type())
+        throw std::runtime_error("calibrate galvo: '" + (poses[k] / index.files[i]).string() +
+                                 "' differs in size or depth from " + index.laser_off);
+      // The laser alone: the board's print and the ambient light cancel out.
+      cv::Mat laser;
+      cv::subtract(on, off, laser);
+      const StripeResult sr = extractStripe(laser, stripe);
+      auto& obs = by_voltage[index.voltages[i]];
+      obs.voltage = index.voltages[i];
+      for (const auto& p : sr.points) {
+        const Eigen::Vector3d ray = camera.ray({p.u, p.v});
+        const auto hit = intersectRayPlane(Eigen::Vector3d::Zero(), ray, board_plane);
+        if (!hit) continue;
+        obs.points_cam.push_back(*hit);
+        obs.pose_index.push_back(static_cast<int>(k));
+        ++rep.points;
+      }
+      if (rep.points < 10) rep.skipped = "stripe not on the board (" + std::to_string(rep.points) + " points)";
+      r.images.push_back(rep);
+    }
+  }
+  std::vector<LaserPlaneObservation> observations;
+  for (auto& [u, obs] : by_voltage) {
+    // Drop the points of poses whose stripe missed the board: too few to mean anything.
+    std::map<int, int> count;
+    for (int p : obs.pose_index) ++count[p];
+    LaserPlaneObservation kept;
+    kept.voltage = u;
+    for (size_t j = 0; j < obs.points_cam.size(); ++j)
+      if (count[obs.pose_index[j]] >= 10) {
+        kept.points_cam.push_back(obs.points_cam[j]);
+        kept.pose_index.push_back(obs.pose_index[j]);
+      }
+    observations.push_back(std::move(kept));
+  }
+  reportProgress(progress, 0.8, "fitting the galvo model");
+  const GalvoModelType other_type =
+      o.model == GalvoModelType::Paper ? GalvoModelType::Mirror : GalvoModelType::Paper;
+  r.calibration = solve(observations, o, o.model);
+  reportProgress(progress, 0.9, "fitting the other model for comparison");
+  r.other = solve(observations, o, other_type);
+
+  GalvoSection section;
+  section.model = r.calibration.model;
+  for (const auto& p : r.calibration.planes) section.voltages.push_back(p.voltage);
+  section.plane_rms_mm = r.calibration.plane_rms_mm;
+  section.phi_residuals_rad = r.calibration.phi_residuals_rad;
+  section.rms_mm = r.calibration.rms_mm;
+  section.holdout_rms_mm = r.calibration.holdout_rms_mm;
+  section.other_model = toString(other_type);
+  section.other_rms_mm = r.other.rms_mm;
+  section.other_holdout_rms_mm = r.other.holdout_rms_mm;
+  section.solved_at = utcNowIso8601();
+  // Re-read the output (it may be another file than --calib) to keep its other sections.
+  RigCalibration out = fs::exists(o.out) && o.out != o.calib ? readCalibration(o.out) : calib;
+  out.galvo = section;
+  out.software_version.clear();
+  writeCalibration(o.out, out);
+  reportProgress(progress, 1.0, "done");
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace stria::ops

@@ -1,0 +1,49 @@
+#pragma once
+// `stria calibrate galvo`: laser planes from the galvo capture set of a session (paper 3.1):
+// board pose from each laser-off image, stripe centres on the board from each laser-on image,
+// camera rays intersected with the board plane, a robust plane per voltage, then the galvo
+// model. Both models (paper and mirror) are fitted so the report can say which explains the
+// data better; the chosen one is saved in the calibration file's galvo section.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/galvo/calibrate_galvo.h"
+#include "core/geometry/progress.h"
+#include "core/stripe/stripe.h"
+
+namespace stria::ops {
+
+struct CalibrateGalvoOptions {
+  std::filesystem::path calib;    // calibration file with a camera section
+  std::filesystem::path session;  // session folder with galvo/pose_NNN/
+  std::filesystem::path out;      // calibration file to write (may equal calib)
+  GalvoModelType model = GalvoModelType::Paper;
+  bool quadratic_phi = false;
+  double inlier_threshold_mm = 0.5;
+  StripeOptions stripe;  // defaults suit the shipped rig; mask is set per board pose
+  void check() const;
+};
+
+// What happened to one laser image.
+struct GalvoImageReport {
+  std::string pose;  // pose folder name
+  std::string file;
+  double voltage = 0;
+  int points = 0;      // stripe points on the board
+  std::string skipped;  // reason, empty when used
+};
+
+struct CalibrateGalvoResult {
+  GalvoCalibration calibration;  // the chosen model
+  GalvoCalibration other;        // the other model on the same points
+  std::vector<GalvoImageReport> images;
+  std::vector<std::string> skipped_poses;  // "pose_003: board not found in laser_off.png"
+  int poses_used = 0;
+  double seconds = 0;
+};
+
+CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& options,
+                                               const Progress& progress = {});
+
+}  // namespace stria::ops
