@@ -63,6 +63,47 @@ const std::vector<Command>& commands() {
        "  --json                one JSON object: rms_px, fx, fy, cx, cy, dist, std_*, views_used,\n"
        "                        views_rejected, per_view_rms_px, outliers, coverage, loo_rms_px\n",
        runCalibrateCamera},
+      {"calibrate galvo", "calibrate the galvo's laser planes from a session's galvo captures",
+       "usage: stria calibrate galvo --calib CALIB.yaml --session DIR --out CALIB.yaml\n"
+       "                             [--model paper|mirror] [--quadratic] [--inlier-mm X]\n"
+       "                             [--min-peak DN] [--json]\n"
+       "\n"
+       "For every board pose in DIR/galvo/: the board pose from the laser-off image, stripe\n"
+       "centres on the board from each laser-on image (minus the laser-off image), camera rays\n"
+       "intersected with the board plane, a robust plane per voltage; then the galvo frame and\n"
+       "phi(U) as in the paper, refined over all stripe points. Both models are fitted and\n"
+       "compared; the chosen one goes into the galvo section of --out.\n"
+       "\n"
+       "  --calib FILE     calibration file with a camera section\n"
+       "  --session DIR    session folder (docs/session-layout.md)\n"
+       "  --out FILE       calibration file to write (may be the same as --calib)\n"
+       "  --model M        paper: all planes through one axis (default); mirror: the fan\n"
+       "                   reflected by a mirror whose surface is offset from its axis\n"
+       "  --quadratic      phi(U) quadratic instead of linear\n"
+       "  --inlier-mm X    RANSAC inlier threshold of the plane fits (default 0.5)\n"
+       "  --min-peak DN    stripe peak above background (default 30)\n"
+       "  --json           model, axis_dir, axis_point_mm, phi_coeffs, u0, voltages,\n"
+       "                   plane_rms_mm, rms_mm, holdout_rms_mm, comparison, skipped_*\n",
+       runCalibrateGalvo},
+      {"extract-stripe", "sub-pixel laser stripe centres of one image",
+       "usage: stria extract-stripe --image IMG [--method steger|gravity]\n"
+       "                            [--direction rows|cols|auto] [--sigma PX] [--min-peak DN]\n"
+       "                            [--json]\n"
+       "\n"
+       "  --method M      steger (Hessian, default) or gravity (grey centroid)\n"
+       "  --direction D   rows: one centre per image row (a vertical stripe); cols; auto\n"
+       "  --sigma PX      expected stripe profile sigma (default 2)\n"
+       "  --min-peak DN   peak above the local background (default 30)\n"
+       "  --json          {count, direction, rejected_candidates, points: [{u, v, width, peak,\n"
+       "                  quality}]}\n",
+       runExtractStripe},
+      {"bench stripe", "measure stripe extraction speed against a reference and the memory limit",
+       "usage: stria bench stripe [--width W] [--height H] [--seconds S] [--json]\n"
+       "\n"
+       "Times Stria's Steger extractor, a straightforward full-frame Hessian (OpenCV filters)\n"
+       "and a plain per-pixel max on a generated Mono8 frame (default 2048x1536) with one\n"
+       "stripe, single thread. JSON: fps, reference_fps, ratio, limit_fps, width, height.\n",
+       runBenchStripe},
   };
   return table;
 }

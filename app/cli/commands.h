@@ -20,5 +20,10 @@ const std::vector<Command>& commands();
 int runSimulate(Args& args);
 int runCalibrateCamera(Args& args);
 int runDemo(Args& args);
+int runCalibrateGalvo(Args& args);
+int runExtractStripe(Args& args);
+int runBenchStripe(Args& args);
+int runScan(Args& args);
+int runBenchScan(Args& args);
 
 }  // namespace stria::cli

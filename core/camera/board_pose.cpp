@@ -76,3 +76,38 @@ cv::Mat boardPatternMask(const CameraModel& camera, const BoardSpec& board,
 }
 
 }  // namespace stria
+
+namespace stria {
+
+cv::Mat brightPrintMask(const cv::Mat& image, const cv::Mat& region, double inset_px) {
+  cv::Mat gray;
+  if (image.depth() == CV_8U) {
+    gray = image;
+  } else {
+    double hi = 0;
+    cv::minMaxLoc(image, nullptr, &hi);
+    image.convertTo(gray, CV_8U, hi > 0 ? 255.0 / hi : 1.0);
+  }
+  // Otsu over the region only: collect its pixels into one row.
+  std::vector<uint8_t> values;
+  for (int j = 0; j < gray.rows; ++j) {
+    const uint8_t* g = gray.ptr<uint8_t>(j);
+    const uint8_t* m = region.ptr<uint8_t>(j);
+    for (int i = 0; i < gray.cols; ++i)
+      if (m[i]) values.push_back(g[i]);
+  }
+  cv::Mat bright = cv::Mat::zeros(gray.size(), CV_8U);
+  if (values.size() < 16) return bright;
+  cv::Mat row(1, static_cast<int>(values.size()), CV_8U, values.data());
+  cv::Mat ignored;
+  const double t = cv::threshold(row, ignored, 0, 255, cv::THRESH_BINARY | cv::THRESH_OTSU);
+  cv::threshold(gray, bright, t, 255, cv::THRESH_BINARY);
+  bright &= region;
+  if (inset_px > 0) {
+    const int k = 2 * static_cast<int>(std::ceil(inset_px)) + 1;
+    cv::erode(bright, bright, cv::getStructuringElement(cv::MORPH_RECT, {k, k}));
+  }
+  return bright;
+}
+
+}  // namespace stria

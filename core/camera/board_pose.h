@@ -25,3 +25,12 @@ cv::Mat boardPatternMask(const CameraModel& camera, const BoardSpec& board,
                          const Pose& T_cam_board, double inset_px = 3.0);
 
 }  // namespace stria
+
+namespace stria {
+
+// The board's bright print inside `region` (e.g. boardPatternMask), found by an Otsu threshold
+// of `image` and eroded by `inset_px`, so a laser stripe there lies on one reflectance only:
+// where a stripe crosses from white to black print its profile is lopsided and its centre biased.
+cv::Mat brightPrintMask(const cv::Mat& image, const cv::Mat& region, double inset_px);
+
+}  // namespace stria

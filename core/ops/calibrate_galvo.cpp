@@ -45,7 +45,14 @@ GalvoCalibration solve(const std::vector<LaserPlaneObservation>& obs, const Cali
   g.model = model;
   g.quadratic_phi = o.quadratic_phi;
   g.inlier_threshold_mm = o.inlier_threshold_mm;
-  return calibrateGalvo(obs, g);
+  if (model == GalvoModelType::Paper) return calibrateGalvo(obs, g);
+  // The mirror model needs the side the laser comes from (incidence +45 or -45 degrees in the
+  // galvo frame); the data tell which, so fit both and keep the better one.
+  g.mirror_angle_rad = M_PI / 4;
+  GalvoCalibration plus = calibrateGalvo(obs, g);
+  g.mirror_angle_rad = -M_PI / 4;
+  GalvoCalibration minus = calibrateGalvo(obs, g);
+  return plus.rms_mm <= minus.rms_mm ? plus : minus;
 }
 
 }  // namespace
@@ -93,7 +100,9 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
     const Eigen::Vector3d n = bp.T_cam_board.linear().col(2);
     const Plane board_plane{n, -n.dot(bp.T_cam_board.translation())};
     StripeOptions stripe = o.stripe;
-    stripe.mask = boardPatternMask(camera, board, bp.T_cam_board);
+    // Only the bright print, away from its edges by the stripe's half-width and then some.
+    stripe.mask = brightPrintMask(off, boardPatternMask(camera, board, bp.T_cam_board),
+                                  3 * stripe.sigma_px + 2);
     ++r.poses_used;
     for (size_t i = 0; i < index.files.size(); ++i) {
       GalvoImageReport rep;
@@ -134,8 +143,20 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
         kept.points_cam.push_back(obs.points_cam[j]);
         kept.pose_index.push_back(obs.pose_index[j]);
       }
+    std::map<int, int> kept_poses;
+    for (int p : kept.pose_index) ++kept_poses[p];
+    if (kept_poses.size() < 2) {
+      r.skipped_voltages.push_back(voltageLabel(u) + ": stripe on " +
+                                   std::to_string(kept_poses.size()) +
+                                   " board pose(s); at least 2 are needed");
+      continue;
+    }
     observations.push_back(std::move(kept));
   }
+  if (observations.size() < 3)
+    throw std::runtime_error("calibrate galvo: only " + std::to_string(observations.size()) +
+                             " voltages have the stripe on at least 2 board poses; at least 3 "
+                             "are needed (move the boards so each voltage's stripe crosses two)");
   reportProgress(progress, 0.8, "fitting the galvo model");
   const GalvoModelType other_type =
       o.model == GalvoModelType::Paper ? GalvoModelType::Mirror : GalvoModelType::Paper;

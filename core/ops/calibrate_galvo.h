@@ -39,6 +39,7 @@ struct CalibrateGalvoResult {
   GalvoCalibration other;        // the other model on the same points
   std::vector<GalvoImageReport> images;
   std::vector<std::string> skipped_poses;  // "pose_003: board not found in laser_off.png"
+  std::vector<std::string> skipped_voltages;  // voltages whose stripe crossed < 2 boards
   int poses_used = 0;
   double seconds = 0;
 };

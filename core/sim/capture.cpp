@@ -98,30 +98,36 @@ void captureCameraViews(CaptureContext& ctx, int views, const Progress& progress
   reportProgress(progress, 1.0, "camera views done");
 }
 
-void captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan, const Progress& progress) {
+namespace {
+
+// Length (mm) of the laser line on the board's printed pattern.
+double stripeLengthOnBoard(const Rig& rig, const Pose& T_cam_board, const LaserSheet& sheet) {
+  const std::vector<Eigen::Vector3d> outline = boardOutline(rig.board);
+  // The sheet in board coordinates: n.p + d = 0 with p = (x, y, 0).
+  const Eigen::Vector3d n = T_cam_board.linear().transpose() * sheet.normal;
+  const double d = sheet.normal.dot(T_cam_board.translation()) + sheet.d;
+  std::vector<Eigen::Vector2d> crossings;
+  for (size_t i = 0; i < outline.size(); ++i) {
+    const Eigen::Vector3d a = outline[i], b = outline[(i + 1) % outline.size()];
+    const double fa = n.dot(a) + d, fb = n.dot(b) + d;
+    if ((fa < 0) == (fb < 0)) continue;
+    const Eigen::Vector3d p = a + (b - a) * (fa / (fa - fb));
+    crossings.emplace_back(p.x(), p.y());
+  }
+  return crossings.size() == 2 ? (crossings[0] - crossings[1]).norm() : 0.0;
+}
+
+// Plans the galvo set's board poses: alternately near the left and right of the field, far and
+// near, each fully visible, above the table and reachable.
+std::vector<Pose> planGalvoBoards(CaptureContext& ctx, int poses) {
   const Rig& rig = ctx.rig;
-  if (plan.poses < 2 || plan.voltages < 2)
-    throw std::invalid_argument("simulate: the galvo set needs >= 2 board poses and >= 2 voltages");
   const CameraModel& cam = rig.camera.model;
   std::mt19937_64 rng(ctx.seed * 31 + 7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  GalvoSim galvo(rig, ctx.seed * 131 + 3);
-  galvo.setJitterEnabled(ctx.noise);
-  // 80 % of the galvo's range: at its very ends the stripe leaves boards that must also be seen
-  // whole, so fewer than two boards would catch it.
-  const double span = rig.galvo.voltage_max - rig.galvo.voltage_min;
-  const double vmin = rig.galvo.voltage_min + 0.1 * span, vmax = rig.galvo.voltage_max - 0.1 * span;
-  std::vector<double> voltages;
-  for (int i = 0; i < plan.voltages; ++i)
-    voltages.push_back(vmin + (vmax - vmin) * i / (plan.voltages - 1));
-  // Boards alternate between the left and right of the field and between near and far, so
-  // every voltage's stripe crosses at least two boards at different depths.
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (const auto& p : boardOutline(rig.board)) centre += p / 4.0;
-  for (int k = 0; k < plan.poses; ++k) {
-    const std::string name = viewName("pose", k);
-    reportProgress(progress, static_cast<double>(k) / plan.poses, "galvo " + name);
-    Pose planned;
+  std::vector<Pose> out;
+  for (int k = 0; k < poses; ++k) {
     bool found = false;
     for (int attempt = 0; attempt < 400 && !found; ++attempt) {
       // Start at the edge of the field and move inwards until the whole board is visible.
@@ -135,11 +141,67 @@ void captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan, const Pr
       Pose T = Pose::Identity();
       T.linear() = Eigen::AngleAxisd(tilt, Eigen::Vector3d(std::cos(axis), std::sin(axis), 0)).matrix();
       T.translation() = cam.ray({u, v}) * dist - T.linear() * centre;
-      found = boardFullyVisible(rig, T, 8) && boardPlaceable(ctx, T);
-      planned = T;
+      if (boardFullyVisible(rig, T, 8) && boardPlaceable(ctx, T)) {
+        out.push_back(T);
+        found = true;
+      }
     }
-    if (!found) throw std::runtime_error("simulate: cannot place galvo board " + name);
-    const auto [state, T_cam_board] = holdBoard(ctx, planned, name);
+    if (!found) throw std::runtime_error("simulate: cannot place galvo board " + viewName("pose", k));
+  }
+  return out;
+}
+
+// The widest voltage interval in which the stripe crosses at least two boards over at least
+// 40 % of the board's width, as an engineer checks on the live image before capturing.
+std::pair<double, double> coveredVoltages(const Rig& rig, const std::vector<Pose>& boards) {
+  const double min_length = 0.4 * std::min(rig.board.spec.cols, rig.board.spec.rows) *
+                            rig.board.spec.spacing_mm;
+  const int steps = 400;
+  double best_lo = 0, best_hi = -1, lo = 0;
+  bool in = false;
+  for (int i = 0; i <= steps; ++i) {
+    const double u = rig.galvo.voltage_min + (rig.galvo.voltage_max - rig.galvo.voltage_min) * i / steps;
+    const LaserSheet sheet = laserSheetAtAngle(rig, mirrorAngle(rig.galvo, u));
+    int hits = 0;
+    for (const auto& T : boards) hits += stripeLengthOnBoard(rig, T, sheet) >= min_length ? 1 : 0;
+    if (hits >= 2 && !in) {
+      in = true;
+      lo = u;
+    }
+    if (in && (hits < 2 || i == steps)) {
+      in = false;
+      const double hi = hits >= 2 ? u : u - (rig.galvo.voltage_max - rig.galvo.voltage_min) / steps;
+      if (hi - lo > best_hi - best_lo) {
+        best_lo = lo;
+        best_hi = hi;
+      }
+    }
+  }
+  if (best_hi <= best_lo)
+    throw std::runtime_error("simulate: no voltage range where the stripe crosses two galvo boards");
+  return {best_lo, best_hi};
+}
+
+}  // namespace
+
+void captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan, const Progress& progress) {
+  const Rig& rig = ctx.rig;
+  if (plan.poses < 2 || plan.voltages < 2)
+    throw std::invalid_argument("simulate: the galvo set needs >= 2 board poses and >= 2 voltages");
+  GalvoSim galvo(rig, ctx.seed * 131 + 3);
+  galvo.setJitterEnabled(ctx.noise);
+  const std::vector<Pose> boards = planGalvoBoards(ctx, plan.poses);
+  const auto [vmin, vmax] = coveredVoltages(rig, boards);
+  std::vector<double> voltages;
+  for (int i = 0; i < plan.voltages; ++i) {
+    // Rounded to 0.1 mV, as a DAC would be commanded and as the file names show.
+    const double u = vmin + (vmax - vmin) * i / (plan.voltages - 1);
+    voltages.push_back(std::round(u * 1e4) / 1e4);
+  }
+  for (int k = 0; k < plan.poses; ++k) {
+    const std::string name = viewName("pose", k);
+    reportProgress(progress, static_cast<double>(k) / plan.poses, "galvo " + name);
+    const auto [state, T_cam_board] = holdBoard(ctx, boards[k], name);
     const fs::path dir = ctx.session / kGalvoDir / name;
     fs::create_directories(dir);
     writeFlangePose(ctx, state, dir / "pose.yaml");

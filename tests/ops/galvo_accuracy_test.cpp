@@ -1,0 +1,88 @@
+// Laser planes from rendered images only, against the virtual rig's true planes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/io/calibration_file.h"
+#include "core/ops/calibrate_camera.h"
+#include "core/ops/calibrate_galvo.h"
+#include "core/ops/simulate.h"
+#include "core/io/session.h"
+#include "core/sim/galvo_sim.h"
+#include "support/test_support.h"
+
+namespace stria::ops {
+namespace {
+
+struct PlaneErrors {
+  double worst_angle_deg = 0, worst_offset_mm = 0;
+};
+
+// Angle between the planes' normals, and the distance from the true plane to the estimated one
+// at the true plane's point nearest to (0, 0, 900) mm (the middle of the working volume).
+PlaneErrors compare(const sim::Rig& rig, const GalvoModel& model, const std::vector<double>& voltages) {
+  PlaneErrors e;
+  for (double u : voltages) {
+    const sim::LaserSheet truth = sim::laserSheetAtAngle(rig, sim::mirrorAngle(rig.galvo, u));
+    const Plane est = model.planeAt(u);
+    const double angle = std::acos(std::min(1.0, std::abs(truth.normal.dot(est.normal)))) * 180 / M_PI;
+    Eigen::Vector3d p(0, 0, 900);
+    p -= truth.normal * (truth.normal.dot(p) + truth.d);
+    e.worst_angle_deg = std::max(e.worst_angle_deg, angle);
+    e.worst_offset_mm = std::max(e.worst_offset_mm, std::abs(est.signedDistance(p)));
+  }
+  return e;
+}
+
+class GalvoAccuracy : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    tmp_ = new test::TempDir("stria-galvo");
+    SimulateOptions s;
+    s.rig = sim::builtinPaperRig();
+    s.out_dir = tmp_->path() / "session";
+    s.scan_steps = 0;
+    simulate(s);
+    CalibrateCameraOptions c;
+    c.board = BoardSpec::parse(readSessionInfo(s.out_dir).board);
+    for (const auto& v : listCaptureViews(s.out_dir / "camera")) c.images.push_back(v.image);
+    c.out = tmp_->path() / "calib.yaml";
+    calibrateCameraFromImages(c);
+  }
+  static void TearDownTestSuite() { delete tmp_; }
+  static test::TempDir* tmp_;
+};
+test::TempDir* GalvoAccuracy::tmp_ = nullptr;
+
+void checkModel(GalvoModelType type, const std::filesystem::path& dir) {
+  const sim::Rig rig = sim::builtinPaperRig();
+  CalibrateGalvoOptions o;
+  o.calib = dir / "calib.yaml";
+  o.session = dir / "session";
+  o.out = dir / (std::string("galvo_") + toString(type) + ".yaml");
+  o.model = type;
+  const CalibrateGalvoResult r = calibrateGalvoFromSession(o);
+  std::vector<double> calibrated, between;
+  for (const auto& p : r.calibration.planes) calibrated.push_back(p.voltage);
+  for (size_t i = 0; i + 1 < calibrated.size(); ++i)
+    between.push_back(0.5 * (calibrated[i] + calibrated[i + 1]));
+  const PlaneErrors a = compare(rig, r.calibration.model, calibrated);
+  const PlaneErrors b = compare(rig, r.calibration.model, between);
+  std::printf("%s model: %zu voltages, rms %.4f mm, holdout %.4f mm; calibrated: angle %.4f deg "
+              "offset %.4f mm; between: angle %.4f deg offset %.4f mm\n",
+              toString(type), calibrated.size(), r.calibration.rms_mm, r.calibration.holdout_rms_mm,
+              a.worst_angle_deg, a.worst_offset_mm, b.worst_angle_deg, b.worst_offset_mm);
+  EXPECT_GE(calibrated.size(), 9u);
+  EXPECT_LE(a.worst_angle_deg, 0.01);
+  EXPECT_LE(a.worst_offset_mm, 0.02);
+  EXPECT_LE(b.worst_angle_deg, 0.01);
+  EXPECT_LE(b.worst_offset_mm, 0.02);
+  // The file has the section the scan will read.
+  EXPECT_TRUE(readCalibration(o.out).galvo.has_value());
+}
+
+TEST_F(GalvoAccuracy, PaperModel) { checkModel(GalvoModelType::Paper, tmp_->path()); }
+TEST_F(GalvoAccuracy, MirrorModel) { checkModel(GalvoModelType::Mirror, tmp_->path()); }
+
+}  // namespace
+}  // namespace stria::ops
