@@ -95,8 +95,7 @@ long long Args::integer(const std::string& name, long long fallback) {
 
 void Args::finish() const {
   for (size_t i = 0; i < words_.size(); ++i)
-    if (!used_[i])
-      throw UsageError(command_ + ": unexpected argument '" + words_[i] + "'");
+    if (!used_[i]) throw UsageError(command_ + ": unexpected argument '" + words_[i] + "'");
 }
 
 std::vector<std::string> expandGlobs(const std::vector<std::string>& words) {

@@ -11,7 +11,8 @@ nlohmann::json rangeJson(const CoverageRange& r) {
   return {{"min", r.min}, {"max", r.max}, {"range", r.range()}};
 }
 
-nlohmann::json resultJson(const ops::CalibrateCameraOptions& o, const ops::CalibrateCameraResult& r) {
+nlohmann::json resultJson(const ops::CalibrateCameraOptions& o,
+                          const ops::CalibrateCameraResult& r) {
   const auto& c = r.calibration;
   const auto& m = c.model;
   nlohmann::json j;
@@ -32,7 +33,8 @@ nlohmann::json resultJson(const ops::CalibrateCameraOptions& o, const ops::Calib
   j["flags"] = ops::flagsText(o.flags);
   j["views_used"] = r.used_files.size();
   j["views_rejected"] = nlohmann::json::array();
-  for (const auto& v : r.rejected) j["views_rejected"].push_back({{"file", v.file}, {"reason", v.reason}});
+  for (const auto& v : r.rejected)
+    j["views_rejected"].push_back({{"file", v.file}, {"reason", v.reason}});
   j["per_view_rms_px"] = nlohmann::json::object();
   for (const auto& v : c.views) j["per_view_rms_px"][v.name] = v.rms_px;
   j["outliers"] = r.outliers;
@@ -79,7 +81,8 @@ void printHuman(const ops::CalibrateCameraOptions& o, const ops::CalibrateCamera
     if (r.cross_validation) std::printf("   held out %.4f", r.cross_validation->per_view_rms_px[k]);
     std::printf("\n");
   }
-  for (const auto& v : r.rejected) std::printf("  rejected %s: %s\n", v.file.c_str(), v.reason.c_str());
+  for (const auto& v : r.rejected)
+    std::printf("  rejected %s: %s\n", v.file.c_str(), v.reason.c_str());
   if (!r.outliers.empty() && !o.exclude_outliers)
     std::printf("  %zu outlier view(s) flagged; re-run with --exclude-outliers to drop them\n",
                 r.outliers.size());
@@ -104,10 +107,14 @@ int runCalibrateCamera(Args& args) {
   o.cross_validate = args.flag("--cross-validate");
   o.exclude_outliers = args.flag("--exclude-outliers");
   if (auto det = args.value("--detector")) {
-    if (*det == "auto") o.detector = ChessboardDetector::Auto;
-    else if (*det == "sb") o.detector = ChessboardDetector::SectorBased;
-    else if (*det == "classic") o.detector = ChessboardDetector::Classic;
-    else throw UsageError("calibrate camera: --detector must be auto, sb or classic");
+    if (*det == "auto")
+      o.detector = ChessboardDetector::Auto;
+    else if (*det == "sb")
+      o.detector = ChessboardDetector::SectorBased;
+    else if (*det == "classic")
+      o.detector = ChessboardDetector::Classic;
+    else
+      throw UsageError("calibrate camera: --detector must be auto, sb or classic");
   }
   if (auto out = args.value("--out")) o.out = *out;
   const bool json = args.flag("--json");

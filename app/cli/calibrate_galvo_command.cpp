@@ -37,10 +37,10 @@ int runCalibrateGalvo(Args& args) {
   const GalvoCalibration& c = r.calibration;
   const Eigen::Vector3d axis = c.model.T_cam_galvo.linear().col(0);
   const Eigen::Vector3d origin = c.model.T_cam_galvo.translation();
-  const bool mirror_better = std::isfinite(c.holdout_rms_mm) && std::isfinite(r.other.holdout_rms_mm)
-                                 ? (o.model == GalvoModelType::Mirror) ==
-                                       (c.holdout_rms_mm <= r.other.holdout_rms_mm)
-                                 : (o.model == GalvoModelType::Mirror) == (c.rms_mm <= r.other.rms_mm);
+  const bool mirror_better =
+      std::isfinite(c.holdout_rms_mm) && std::isfinite(r.other.holdout_rms_mm)
+          ? (o.model == GalvoModelType::Mirror) == (c.holdout_rms_mm <= r.other.holdout_rms_mm)
+          : (o.model == GalvoModelType::Mirror) == (c.rms_mm <= r.other.rms_mm);
   const char* better = mirror_better ? "mirror" : "paper";
   if (json) {
     nlohmann::json j;
@@ -71,7 +71,8 @@ int runCalibrateGalvo(Args& args) {
     j["skipped_images"] = nlohmann::json::array();
     for (const auto& im : r.images)
       if (!im.skipped.empty())
-        j["skipped_images"].push_back({{"pose", im.pose}, {"file", im.file}, {"reason", im.skipped}});
+        j["skipped_images"].push_back(
+            {{"pose", im.pose}, {"file", im.file}, {"reason", im.skipped}});
     j["seconds"] = r.seconds;
     j["out"] = o.out.string();
     printJson(j);
@@ -89,16 +90,19 @@ int runCalibrateGalvo(Args& args) {
   std::printf("  %10s %8s %8s %12s %12s %12s\n", "voltage V", "points", "poses", "fit RMS mm",
               "model RMS mm", "phi res mdeg");
   for (size_t i = 0; i < c.planes.size(); ++i)
-    std::printf("  %+10.4f %8d %8d %12.4f %12.4f %12.4f\n", c.planes[i].voltage, c.planes[i].inliers,
-                c.planes[i].poses, c.planes[i].rms_mm, c.plane_rms_mm[i],
+    std::printf("  %+10.4f %8d %8d %12.4f %12.4f %12.4f\n", c.planes[i].voltage,
+                c.planes[i].inliers, c.planes[i].poses, c.planes[i].rms_mm, c.plane_rms_mm[i],
                 c.phi_residuals_rad[i] * 180e3 / M_PI);
   std::printf("  all points: RMS %.4f mm, held-out voltages %.4f mm\n", c.rms_mm, c.holdout_rms_mm);
-  std::printf("  %s model for comparison: RMS %.4f mm, held-out %.4f mm -> the %s model explains the data better\n",
-              toString(r.other.model.type), r.other.rms_mm, r.other.holdout_rms_mm, better);
+  std::printf(
+      "  %s model for comparison: RMS %.4f mm, held-out %.4f mm -> the %s model explains the data "
+      "better\n",
+      toString(r.other.model.type), r.other.rms_mm, r.other.holdout_rms_mm, better);
   for (const auto& s : r.skipped_poses) std::printf("  skipped %s\n", s.c_str());
   for (const auto& s : r.skipped_voltages) std::printf("  skipped %s\n", s.c_str());
   for (const auto& im : r.images)
-    if (!im.skipped.empty()) std::printf("  skipped %s/%s: %s\n", im.pose.c_str(), im.file.c_str(), im.skipped.c_str());
+    if (!im.skipped.empty())
+      std::printf("  skipped %s/%s: %s\n", im.pose.c_str(), im.file.c_str(), im.skipped.c_str());
   std::printf("wrote %s\n", o.out.c_str());
   return 0;
 }

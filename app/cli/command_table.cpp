@@ -104,6 +104,25 @@ const std::vector<Command>& commands() {
        "and a plain per-pixel max on a generated Mono8 frame (default 2048x1536) with one\n"
        "stripe, single thread. JSON: fps, reference_fps, ratio, limit_fps, width, height.\n",
        runBenchStripe},
+      {"scan", "turn a session's scan sweep into an organized point cloud",
+       "usage: stria scan --calib CALIB.yaml --session DIR --out CLOUD.(ply|pcd|xyz)\n"
+       "                  [--scan NAME] [--frame cam|base] [--method steger|gravity]\n"
+       "                  [--direction rows|cols|auto] [--min-peak DN] [--json]\n"
+       "\n"
+       "Extracts the stripe of every frame of DIR/scan/NAME (default: the first sweep),\n"
+       "triangulates it with the calibrated laser plane of the frame's voltage (Eq. 4) and\n"
+       "writes an organized cloud: one row per frame, one column per image line, NaN where\n"
+       "there is no point. --frame base needs a hand-eye calibration (not available yet).\n"
+       "JSON: points, valid_points, frames, width, height, frame, seconds,\n"
+       "frames_per_second, out.\n",
+       runScan},
+      {"bench scan", "measure scan processing speed (frames in memory to cloud)",
+       "usage: stria bench scan [--frames N] [--json]\n"
+       "\n"
+       "1280x1024 Mono8 frames with one stripe, already in memory, through extraction and\n"
+       "triangulation into the organized cloud on all cores. JSON: fps, width, height,\n"
+       "frames, threads, valid_fraction.\n",
+       runBenchScan},
   };
   return table;
 }

@@ -18,7 +18,8 @@ std::filesystem::path makeWorkDir() {
 void printHuman(const ops::DemoResult& r, const sim::Rig& rig) {
   const auto& a = r.camera;
   std::printf("Stria demo on the virtual rig '%s' (%s)\n", rig.name.c_str(), rig.source.c_str());
-  std::printf("session: %s   calibration: %s\n\n", r.session_dir.c_str(), r.calibration_file.c_str());
+  std::printf("session: %s   calibration: %s\n\n", r.session_dir.c_str(),
+              r.calibration_file.c_str());
   std::printf("Camera calibration from %d rendered views (%.1f s to render, %.1f s to calibrate)\n",
               a.views_used, r.simulate_seconds, r.calibrate_seconds);
   std::printf("  %-4s %14s %14s %12s\n", "", "true", "estimated", "error");

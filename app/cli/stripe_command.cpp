@@ -11,15 +11,22 @@ namespace stria::cli {
 StripeOptions stripeOptions(Args& args) {
   StripeOptions o;
   if (auto m = args.value("--method")) {
-    if (*m == "steger") o.method = StripeMethod::Steger;
-    else if (*m == "gravity") o.method = StripeMethod::Gravity;
-    else throw UsageError(args.command() + ": --method must be steger or gravity");
+    if (*m == "steger")
+      o.method = StripeMethod::Steger;
+    else if (*m == "gravity")
+      o.method = StripeMethod::Gravity;
+    else
+      throw UsageError(args.command() + ": --method must be steger or gravity");
   }
   if (auto d = args.value("--direction")) {
-    if (*d == "rows") o.direction = ScanDirection::Rows;
-    else if (*d == "cols") o.direction = ScanDirection::Cols;
-    else if (*d == "auto") o.direction = ScanDirection::Auto;
-    else throw UsageError(args.command() + ": --direction must be rows, cols or auto");
+    if (*d == "rows")
+      o.direction = ScanDirection::Rows;
+    else if (*d == "cols")
+      o.direction = ScanDirection::Cols;
+    else if (*d == "auto")
+      o.direction = ScanDirection::Auto;
+    else
+      throw UsageError(args.command() + ": --direction must be rows, cols or auto");
   }
   o.sigma_px = args.number("--sigma", o.sigma_px);
   o.min_peak = args.number("--min-peak", o.min_peak);
@@ -43,7 +50,8 @@ int runExtractStripe(Args& args) {
     j["rejected_candidates"] = r.rejected_candidates;
     j["points"] = nlohmann::json::array();
     for (const auto& p : r.points)
-      j["points"].push_back({{"u", p.u}, {"v", p.v}, {"width", p.width}, {"peak", p.peak}, {"quality", p.quality}});
+      j["points"].push_back(
+          {{"u", p.u}, {"v", p.v}, {"width", p.width}, {"peak", p.peak}, {"quality", p.quality}});
     printJson(j);
     return 0;
   }
@@ -61,7 +69,8 @@ int runBenchStripe(Args& args) {
   const double seconds = args.number("--seconds", 1.0);
   const bool json = args.flag("--json");
   args.finish();
-  if (width < 64 || height < 64) throw UsageError("bench stripe: --width and --height must be >= 64");
+  if (width < 64 || height < 64)
+    throw UsageError("bench stripe: --width and --height must be >= 64");
   const StripeBenchResult r = measureStripeSpeed(width, height, seconds);
   if (json) {
     printJson({{"fps", r.fps},

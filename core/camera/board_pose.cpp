@@ -17,9 +17,9 @@ BoardPose estimateBoardPose(const CameraModel& camera, const BoardSpec& board,
   cv::Mat rvec, tvec;
   if (!cv::solvePnP(object, image_points, K, D, rvec, tvec, false, cv::SOLVEPNP_ITERATIVE))
     throw std::runtime_error("board pose: PnP failed");
-  cv::solvePnPRefineLM(object, image_points, K, D, rvec, tvec,
-                       cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100,
-                                        1e-12));
+  cv::solvePnPRefineLM(
+      object, image_points, K, D, rvec, tvec,
+      cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-12));
   cv::Mat R;
   cv::Rodrigues(rvec, R);
   Eigen::Matrix3d Re;
@@ -40,8 +40,8 @@ BoardPose estimateBoardPose(const CameraModel& camera, const BoardSpec& board,
   return out;
 }
 
-cv::Mat boardPatternMask(const CameraModel& camera, const BoardSpec& board,
-                         const Pose& T_cam_board, double inset_px) {
+cv::Mat boardPatternMask(const CameraModel& camera, const BoardSpec& board, const Pose& T_cam_board,
+                         double inset_px) {
   const auto object = board.objectPoints();
   float x0 = object[0].x, y0 = object[0].y, x1 = x0, y1 = y0;
   for (const auto& p : object) {
@@ -53,7 +53,8 @@ cv::Mat boardPatternMask(const CameraModel& camera, const BoardSpec& board,
   const double s = board.spacing_mm;
   // Outline sampled densely so lens distortion bends it correctly.
   std::vector<Eigen::Vector3d> outline;
-  const Eigen::Vector2d c[4] = {{x0 - s, y0 - s}, {x1 + s, y0 - s}, {x1 + s, y1 + s}, {x0 - s, y1 + s}};
+  const Eigen::Vector2d c[4] = {
+      {x0 - s, y0 - s}, {x1 + s, y0 - s}, {x1 + s, y1 + s}, {x0 - s, y1 + s}};
   for (int e = 0; e < 4; ++e)
     for (int k = 0; k < 32; ++k) {
       const Eigen::Vector2d p = c[e] + (c[(e + 1) % 4] - c[e]) * (k / 32.0);

@@ -21,8 +21,8 @@ BoardPose estimateBoardPose(const CameraModel& camera, const BoardSpec& board,
 
 // 8-bit mask (255 inside) of the pattern area: the outer squares of a chessboard (or one
 // spacing beyond the outer circles), shrunk by `inset_px` so edge pixels are excluded.
-cv::Mat boardPatternMask(const CameraModel& camera, const BoardSpec& board,
-                         const Pose& T_cam_board, double inset_px = 3.0);
+cv::Mat boardPatternMask(const CameraModel& camera, const BoardSpec& board, const Pose& T_cam_board,
+                         double inset_px = 3.0);
 
 }  // namespace stria
 

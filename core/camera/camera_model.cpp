@@ -28,8 +28,7 @@ cv::Mat CameraModel::distCoeffs() const {
 }
 
 CameraModel CameraModel::fromOpenCV(const cv::Mat& K, const cv::Mat& d, cv::Size size) {
-  if (K.rows != 3 || K.cols != 3)
-    throw std::invalid_argument("camera matrix must be 3x3");
+  if (K.rows != 3 || K.cols != 3) throw std::invalid_argument("camera matrix must be 3x3");
   cv::Mat K64, d64;
   K.convertTo(K64, CV_64F);
   CameraModel m;

@@ -14,8 +14,8 @@ struct Distortion {
 };
 
 struct CameraModel {
-  int width = 0;   // pixels
-  int height = 0;  // pixels
+  int width = 0;                          // pixels
+  int height = 0;                         // pixels
   double fx = 0, fy = 0, cx = 0, cy = 0;  // pixels
   Distortion dist;
 

@@ -18,7 +18,8 @@ void writeLaserCaptureIndex(const fs::path& file, const LaserCaptureIndex& index
     f << "exposure" << index.exposure;
     writeYamlString(f, "laser_off", index.laser_off);
     f << "voltages" << index.voltages;
-    f << "files" << "[";
+    f << "files"
+      << "[";
     for (const auto& name : index.files) f << name;
     f << "]";
   });
@@ -48,7 +49,8 @@ LaserCaptureIndex readLaserCaptureIndex(const fs::path& file) {
   if (!idx.laser_off.empty() && !fs::exists(dir / idx.laser_off))
     m.fail("laser_off", "image '" + (dir / idx.laser_off).string() + "' is missing");
   for (const auto& name : idx.files)
-    if (!fs::exists(dir / name)) m.fail("files", "image '" + (dir / name).string() + "' is missing");
+    if (!fs::exists(dir / name))
+      m.fail("files", "image '" + (dir / name).string() + "' is missing");
   return idx;
 }
 

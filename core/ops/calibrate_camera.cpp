@@ -13,9 +13,11 @@ void CalibrateCameraOptions::check() const {
   if (board.cols <= 0 || board.rows <= 0 || !(board.spacing_mm > 0))
     throw std::invalid_argument("calibrate camera: --board is required (e.g. chessboard:9x6:25)");
   if (images.empty()) throw std::invalid_argument("calibrate camera: no --images given");
-  if (!(outlier_factor > 1)) throw std::invalid_argument("calibrate camera: outlier factor must be > 1");
+  if (!(outlier_factor > 1))
+    throw std::invalid_argument("calibrate camera: outlier factor must be > 1");
   for (const auto& p : images) {
-    if (!fs::exists(p)) throw std::invalid_argument("calibrate camera: image '" + p.string() + "' does not exist");
+    if (!fs::exists(p))
+      throw std::invalid_argument("calibrate camera: image '" + p.string() + "' does not exist");
     if (!fs::is_regular_file(p))
       throw std::invalid_argument("calibrate camera: '" + p.string() + "' is not a file");
   }
@@ -83,17 +85,18 @@ CalibrateCameraResult calibrateCameraFromImages(const CalibrateCameraOptions& o,
     std::vector<std::string> kept_files;
     for (size_t k = 0; k < observations.size(); ++k) {
       if (std::find(outliers.begin(), outliers.end(), k) != outliers.end()) {
-        r.rejected.push_back({observations[k].name,
-                              "outlier: RMS " + std::to_string(r.calibration.views[k].rms_px) +
-                                  " px is over " + std::to_string(o.outlier_factor) +
-                                  "x the median"});
+        r.rejected.push_back(
+            {observations[k].name, "outlier: RMS " + std::to_string(r.calibration.views[k].rms_px) +
+                                       " px is over " + std::to_string(o.outlier_factor) +
+                                       "x the median"});
         continue;
       }
       kept.push_back(observations[k]);
       kept_files.push_back(observations[k].name);
     }
     if (kept.size() < 3)
-      throw std::runtime_error("calibrate camera: fewer than 3 views left after excluding outliers");
+      throw std::runtime_error(
+          "calibrate camera: fewer than 3 views left after excluding outliers");
     observations = std::move(kept);
     r.used_files = std::move(kept_files);
     r.calibration = calibrateCamera(observations, o.board, r.image_size, o.flags);

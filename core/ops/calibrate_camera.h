@@ -18,7 +18,7 @@ struct CalibrateCameraOptions {
   std::vector<std::filesystem::path> images;
   CalibrationFlags flags;
   ChessboardDetector detector = ChessboardDetector::Auto;
-  bool cross_validate = false;   // leave-one-out reprojection RMS
+  bool cross_validate = false;    // leave-one-out reprojection RMS
   bool exclude_outliers = false;  // re-solve without views over outlier_factor x median RMS
   double outlier_factor = 3.0;
   std::optional<std::filesystem::path> out;  // calibration file to write (camera section)

@@ -21,9 +21,11 @@ void CalibrateGalvoOptions::check() const {
   if (session.empty()) throw std::invalid_argument("calibrate galvo: --session is required");
   if (out.empty()) throw std::invalid_argument("calibrate galvo: --out is required");
   if (!fs::exists(calib))
-    throw std::invalid_argument("calibrate galvo: calibration file '" + calib.string() + "' does not exist");
+    throw std::invalid_argument("calibrate galvo: calibration file '" + calib.string() +
+                                "' does not exist");
   if (!fs::is_directory(session))
-    throw std::invalid_argument("calibrate galvo: session folder '" + session.string() + "' does not exist");
+    throw std::invalid_argument("calibrate galvo: session folder '" + session.string() +
+                                "' does not exist");
   if (!(inlier_threshold_mm > 0))
     throw std::invalid_argument("calibrate galvo: inlier threshold must be > 0");
   stripe.check();
@@ -39,8 +41,8 @@ cv::Mat readImage(const fs::path& file) {
   return image;
 }
 
-GalvoCalibration solve(const std::vector<LaserPlaneObservation>& obs, const CalibrateGalvoOptions& o,
-                       GalvoModelType model) {
+GalvoCalibration solve(const std::vector<LaserPlaneObservation>& obs,
+                       const CalibrateGalvoOptions& o, GalvoModelType model) {
   GalvoCalibrationOptions g;
   g.model = model;
   g.quadratic_phi = o.quadratic_phi;
@@ -127,7 +129,8 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
         obs.pose_index.push_back(static_cast<int>(k));
         ++rep.points;
       }
-      if (rep.points < 10) rep.skipped = "stripe not on the board (" + std::to_string(rep.points) + " points)";
+      if (rep.points < 10)
+        rep.skipped = "stripe not on the board (" + std::to_string(rep.points) + " points)";
       r.images.push_back(rep);
     }
   }

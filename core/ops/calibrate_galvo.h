@@ -30,7 +30,7 @@ struct GalvoImageReport {
   std::string pose;  // pose folder name
   std::string file;
   double voltage = 0;
-  int points = 0;      // stripe points on the board
+  int points = 0;       // stripe points on the board
   std::string skipped;  // reason, empty when used
 };
 
@@ -38,7 +38,7 @@ struct CalibrateGalvoResult {
   GalvoCalibration calibration;  // the chosen model
   GalvoCalibration other;        // the other model on the same points
   std::vector<GalvoImageReport> images;
-  std::vector<std::string> skipped_poses;  // "pose_003: board not found in laser_off.png"
+  std::vector<std::string> skipped_poses;     // "pose_003: board not found in laser_off.png"
   std::vector<std::string> skipped_voltages;  // voltages whose stripe crossed < 2 boards
   int poses_used = 0;
   double seconds = 0;

@@ -16,7 +16,7 @@ struct DemoOptions {
   sim::Rig rig;
   uint64_t seed = 1;
   int camera_views = 20;
-  bool cross_validate = true;  // leave-one-out RMS (20 extra solves)
+  bool cross_validate = true;      // leave-one-out RMS (20 extra solves)
   std::filesystem::path work_dir;  // session and calibration go here; must be empty or absent
   void check() const;
 };

@@ -73,7 +73,8 @@ SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
   robot.setRepeatabilityEnabled(o.noise);
   sim::CaptureContext ctx{rig, renderer, robot, truth, o.out_dir, o.seed, o.noise};
   // Rough shares of the time, for the progress bar.
-  const double w_cam = o.camera_views * 0.4, w_galvo = o.galvo_poses * (0.4 + 0.08 * o.galvo_voltages),
+  const double w_cam = o.camera_views * 0.4,
+               w_galvo = o.galvo_poses * (0.4 + 0.08 * o.galvo_voltages),
                w_scan = o.scan_steps * 0.08, total = w_cam + w_galvo + w_scan + 1e-9;
   SimulateResult r;
   if (o.camera_views > 0) {

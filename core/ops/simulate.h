@@ -16,11 +16,11 @@ struct SimulateOptions {
   sim::Rig rig;
   std::filesystem::path out_dir;
   uint64_t seed = 1;
-  int camera_views = 20;    // 0 skips the camera set
-  int galvo_poses = 4;      // 0 skips the galvo set
+  int camera_views = 20;  // 0 skips the camera set
+  int galvo_poses = 4;    // 0 skips the galvo set
   int galvo_voltages = 11;
-  int scan_steps = 400;     // 0 skips the scan
-  bool noise = true;  // false: no sensor noise, robot repeatability or galvo jitter (blur stays)
+  int scan_steps = 400;  // 0 skips the scan
+  bool noise = true;     // false: no sensor noise, robot repeatability or galvo jitter (blur stays)
   void check() const;
 };
 

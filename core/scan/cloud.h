@@ -9,8 +9,8 @@
 namespace stria {
 
 struct OrganizedCloud {
-  int width = 0;   // columns: image lines
-  int height = 0;  // rows: frames
+  int width = 0;                     // columns: image lines
+  int height = 0;                    // rows: frames
   std::vector<Eigen::Vector3f> xyz;  // mm; NaN where invalid
   std::vector<float> intensity;      // stripe peak (DN), 0 where invalid
   std::vector<float> quality;        // extractor quality, 0 where invalid
@@ -25,6 +25,7 @@ struct OrganizedCloud {
   std::vector<Eigen::Vector3d> validPoints() const;
 };
 
-inline const Eigen::Vector3f kInvalidPoint = Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
+inline const Eigen::Vector3f kInvalidPoint =
+    Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
 
 }  // namespace stria

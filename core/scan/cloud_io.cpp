@@ -127,7 +127,8 @@ void writePly(const fs::path& file, const OrganizedCloud& c) {
 
 OrganizedCloud readPly(const fs::path& file) {
   const std::string data = readFile(file);
-  if (data.rfind("ply", 0) != 0) throw std::runtime_error("'" + file.string() + "': not a PLY file");
+  if (data.rfind("ply", 0) != 0)
+    throw std::runtime_error("'" + file.string() + "': not a PLY file");
   std::vector<std::string> lines;
   const size_t body = headerLines(data, "end_header", file, &lines);
   size_t count = 0;
@@ -262,7 +263,8 @@ void writeCloud(const fs::path& file, const OrganizedCloud& cloud) {
   if (ext == ".ply") return writePly(file, cloud);
   if (ext == ".pcd") return writePcd(file, cloud);
   if (ext == ".xyz") return writeXyz(file, cloud);
-  throw std::invalid_argument("'" + file.string() + "': unknown cloud format (use .ply, .pcd or .xyz)");
+  throw std::invalid_argument("'" + file.string() +
+                              "': unknown cloud format (use .ply, .pcd or .xyz)");
 }
 
 OrganizedCloud readCloud(const fs::path& file) {

@@ -32,7 +32,6 @@ void writeFlangePose(const CaptureContext& ctx, const RobotState& state, const f
   writeRobotPose(file, pose);
 }
 
-
 // The board must stay above the table (base z = 0) and within the robot's reach.
 bool boardPlaceable(const CaptureContext& ctx, const Pose& T_cam_board) {
   const Rig& rig = ctx.rig;
@@ -46,7 +45,8 @@ bool boardPlaceable(const CaptureContext& ctx, const Pose& T_cam_board) {
 std::pair<RobotState, Pose> holdBoard(CaptureContext& ctx, const Pose& T_cam_board_planned,
                                       const std::string& what) {
   const Rig& rig = ctx.rig;
-  const Pose target = rig.camera.T_base_cam * T_cam_board_planned * rig.robot.T_flange_board.inverse();
+  const Pose target =
+      rig.camera.T_base_cam * T_cam_board_planned * rig.robot.T_flange_board.inverse();
   const auto state = ctx.robot.placeTrueFlange(target);
   if (!state) throw std::runtime_error("simulate: robot cannot reach " + what);
   const Pose T_cam_board =
@@ -81,13 +81,14 @@ void captureCameraViews(CaptureContext& ctx, int views, const Progress& progress
   // engineer would use.
   plan.min_tilt_deg = 20;
   plan.max_tilt_deg = 45;
-  const auto planned = planBoardViews(rig, plan, [&](const Pose& T) { return boardPlaceable(ctx, T); });
+  const auto planned =
+      planBoardViews(rig, plan, [&](const Pose& T) { return boardPlaceable(ctx, T); });
   for (int k = 0; k < views; ++k) {
     const std::string name = viewName("view", k);
     reportProgress(progress, static_cast<double>(k) / views, "camera view " + name);
     const auto [state, T_cam_board] = holdBoard(ctx, planned[k], name);
-    const cv::Mat image =
-        ctx.renderer.render(sceneWithBoard(rig, T_cam_board), ctx.seed * 1000003 + k, nullptr, ctx.noise);
+    const cv::Mat image = ctx.renderer.render(sceneWithBoard(rig, T_cam_board),
+                                              ctx.seed * 1000003 + k, nullptr, ctx.noise);
     // Image and pose reach the disk before anything else happens.
     const fs::path dir = ctx.session / session_files::kCameraDir;
     writeImageAtomic(dir / (name + ".png"), image);
@@ -139,14 +140,16 @@ std::vector<Pose> planGalvoBoards(CaptureContext& ctx, int poses) {
       const double tilt = (10 + 20 * unit(rng)) * M_PI / 180;
       const double axis = unit(rng) * 2 * M_PI;
       Pose T = Pose::Identity();
-      T.linear() = Eigen::AngleAxisd(tilt, Eigen::Vector3d(std::cos(axis), std::sin(axis), 0)).matrix();
+      T.linear() =
+          Eigen::AngleAxisd(tilt, Eigen::Vector3d(std::cos(axis), std::sin(axis), 0)).matrix();
       T.translation() = cam.ray({u, v}) * dist - T.linear() * centre;
       if (boardFullyVisible(rig, T, 8) && boardPlaceable(ctx, T)) {
         out.push_back(T);
         found = true;
       }
     }
-    if (!found) throw std::runtime_error("simulate: cannot place galvo board " + viewName("pose", k));
+    if (!found)
+      throw std::runtime_error("simulate: cannot place galvo board " + viewName("pose", k));
   }
   return out;
 }
@@ -154,13 +157,14 @@ std::vector<Pose> planGalvoBoards(CaptureContext& ctx, int poses) {
 // The widest voltage interval in which the stripe crosses at least two boards over at least
 // 40 % of the board's width, as an engineer checks on the live image before capturing.
 std::pair<double, double> coveredVoltages(const Rig& rig, const std::vector<Pose>& boards) {
-  const double min_length = 0.4 * std::min(rig.board.spec.cols, rig.board.spec.rows) *
-                            rig.board.spec.spacing_mm;
+  const double min_length =
+      0.4 * std::min(rig.board.spec.cols, rig.board.spec.rows) * rig.board.spec.spacing_mm;
   const int steps = 400;
   double best_lo = 0, best_hi = -1, lo = 0;
   bool in = false;
   for (int i = 0; i <= steps; ++i) {
-    const double u = rig.galvo.voltage_min + (rig.galvo.voltage_max - rig.galvo.voltage_min) * i / steps;
+    const double u =
+        rig.galvo.voltage_min + (rig.galvo.voltage_max - rig.galvo.voltage_min) * i / steps;
     const LaserSheet sheet = laserSheetAtAngle(rig, mirrorAngle(rig.galvo, u));
     int hits = 0;
     for (const auto& T : boards) hits += stripeLengthOnBoard(rig, T, sheet) >= min_length ? 1 : 0;
@@ -178,7 +182,8 @@ std::pair<double, double> coveredVoltages(const Rig& rig, const std::vector<Pose
     }
   }
   if (best_hi <= best_lo)
-    throw std::runtime_error("simulate: no voltage range where the stripe crosses two galvo boards");
+    throw std::runtime_error(
+        "simulate: no voltage range where the stripe crosses two galvo boards");
   return {best_lo, best_hi};
 }
 
@@ -210,8 +215,8 @@ void captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan, const Pr
     LaserCaptureIndex index;
     index.exposure = plan.exposure;
     index.laser_off = "laser_off.png";
-    writeImageAtomic(dir / index.laser_off,
-                     ctx.renderer.expose(scene.baseRadiance(), base_seed, ctx.noise, plan.exposure));
+    writeImageAtomic(dir / index.laser_off, ctx.renderer.expose(scene.baseRadiance(), base_seed,
+                                                                ctx.noise, plan.exposure));
     writeLaserCaptureIndex(dir / kGalvoIndexFile, index);
     GroundTruthGalvoPose gt;
     gt.name = name;
@@ -250,13 +255,14 @@ void captureScan(CaptureContext& ctx, const ScanPlan& plan, const Progress& prog
   gt.name = plan.name;
   for (int i = 0; i < plan.steps; ++i) {
     if (i % 10 == 0)
-      reportProgress(progress, static_cast<double>(i) / plan.steps, "scan frame " + std::to_string(i));
+      reportProgress(progress, static_cast<double>(i) / plan.steps,
+                     "scan frame " + std::to_string(i));
     const double u = plan.from_volts + (plan.to_volts - plan.from_volts) * i / (plan.steps - 1);
     const LaserSheet sheet = galvo.command(u);
     char file[32];
     std::snprintf(file, sizeof file, "frame_%04d.png", i);
-    writeImageAtomic(dir / file, ctx.renderer.expose(prepared.radiance(sheet),
-                                                     ctx.seed * 99991 + i, ctx.noise, plan.exposure));
+    writeImageAtomic(dir / file, ctx.renderer.expose(prepared.radiance(sheet), ctx.seed * 99991 + i,
+                                                     ctx.noise, plan.exposure));
     index.voltages.push_back(u);
     index.files.push_back(file);
     gt.voltages.push_back(u);

@@ -32,7 +32,8 @@ void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& t) {
     writeYamlString(f, "note", "virtual rig ground truth: for tests and accuracy reports only");
     writeYamlString(f, "rig", t.rig);
     writeYamlString(f, "seed", std::to_string(t.seed));
-    f << "camera" << "{";
+    f << "camera"
+      << "{";
     f << "width" << t.camera.width << "height" << t.camera.height;
     f << "fx" << t.camera.fx << "fy" << t.camera.fy << "cx" << t.camera.cx << "cy" << t.camera.cy;
     const auto& d = t.camera.dist;
@@ -42,7 +43,8 @@ void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& t) {
     f << "T_flange_board" << flat(t.T_flange_board);
     f << "T_flange_tool" << flat(t.T_flange_tool);
     f << "T_cam_galvo" << flat(t.T_cam_galvo);
-    f << "camera_views" << "[";
+    f << "camera_views"
+      << "[";
     for (const auto& v : t.camera_views) {
       f << "{";
       writeYamlString(f, "name", v.name);
@@ -51,7 +53,8 @@ void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& t) {
       f << "}";
     }
     f << "]";
-    f << "galvo_poses" << "[";
+    f << "galvo_poses"
+      << "[";
     for (const auto& g : t.galvo_poses) {
       f << "{";
       writeYamlString(f, "name", g.name);
@@ -61,7 +64,8 @@ void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& t) {
       f << "}";
     }
     f << "]";
-    f << "scans" << "[";
+    f << "scans"
+      << "[";
     for (const auto& sc : t.scans) {
       f << "{";
       writeYamlString(f, "name", sc.name);
@@ -97,8 +101,8 @@ GroundTruth readGroundTruth(const std::filesystem::path& file) {
   int i = 0;
   for (const auto& node : m.raw("camera_views")) {
     const YamlMap v(node, file, "camera_views[" + std::to_string(i++) + "]");
-    t.camera_views.push_back({v.getString("name"), readPose(v, "T_cam_board"),
-                              readPose(v, "T_base_flange")});
+    t.camera_views.push_back(
+        {v.getString("name"), readPose(v, "T_cam_board"), readPose(v, "T_base_flange")});
   }
   i = 0;
   for (const auto& node : m.raw("galvo_poses")) {

@@ -190,8 +190,8 @@ StaticScene::StaticScene(const Renderer& renderer, Scene scene) : impl_(std::mak
       c.hit = nearestHit(surfaces, Eigen::Vector3d(xy.x(), xy.y(), 1.0));
       c.region = c.hit.surface < 0
                      ? -1
-                     : patternRegion(*surfaces[static_cast<size_t>(c.hit.surface)].surface,
-                                     c.hit.x, c.hit.y)
+                     : patternRegion(*surfaces[static_cast<size_t>(c.hit.surface)].surface, c.hit.x,
+                                     c.hit.y)
                            .id;
       return c;
     };

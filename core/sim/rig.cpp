@@ -204,7 +204,8 @@ SimObject readObject(const Reader& r) {
   return o;
 }
 
-DhRobot readDh(const Reader& r, const std::string& key, const std::vector<std::vector<double>>* error) {
+DhRobot readDh(const Reader& r, const std::string& key,
+               const std::vector<std::vector<double>>* error) {
   const cv::FileNode n = r.node()[key];
   if (n.empty() || !n.isSeq() || n.size() == 0) r.fail(key, "missing or not a sequence of joints");
   std::vector<DhJoint> joints;
@@ -261,10 +262,12 @@ SimRobot readRobot(const Reader& r) {
   }
   s.T_flange_tool = r.pose("T_flange_tool");
   s.T_tool_board = r.pose("T_tool_board");
-  const Pose mount_error = r.has("board_mount_error") ? r.pose("board_mount_error") : Pose::Identity();
+  const Pose mount_error =
+      r.has("board_mount_error") ? r.pose("board_mount_error") : Pose::Identity();
   s.T_flange_board = s.T_flange_tool * s.T_tool_board * mount_error;
   const auto home = r.numbers("home_joints_deg", dof);
-  s.home_joints = Eigen::Map<const Eigen::VectorXd>(home.data(), static_cast<Eigen::Index>(dof)) * kDeg;
+  s.home_joints =
+      Eigen::Map<const Eigen::VectorXd>(home.data(), static_cast<Eigen::Index>(dof)) * kDeg;
   if (!s.nominal.withinLimits(s.home_joints)) r.fail("home_joints_deg", "outside the joint limits");
   return s;
 }

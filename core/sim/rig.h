@@ -48,7 +48,7 @@ struct SimLaser {
   Eigen::Vector3d origin_galvo_mm{0, 0, -60};
   Eigen::Vector3d direction_galvo{0, 0, 1};
   double sheet_sigma_mm = 0.6;  // 1 sigma Gaussian thickness of the sheet
-  double power = 1.2;            // peak radiance on albedo 1 at normal incidence, in white units
+  double power = 1.2;           // peak radiance on albedo 1 at normal incidence, in white units
 };
 
 struct SimBoard {
@@ -68,16 +68,16 @@ struct SimObject {
   ObjectType type = ObjectType::Plane;
   std::string name;
   Pose T_base_object = Pose::Identity();
-  double size_x_mm = 0, size_y_mm = 0;             // plane
+  double size_x_mm = 0, size_y_mm = 0;                // plane
   double width_mm = 0, height_mm = 0, length_mm = 0;  // prism
   double albedo = 0.6;
 };
 
 struct SimRobot {
-  DhRobot nominal;  // what the controller believes
-  DhRobot truth;    // nominal + kinematic error: what the arm really does
-  double repeatability_mm = 0.02;  // 1 sigma per axis at the flange
-  std::string convention = "kuka-abc";  // how the controller reports orientations
+  DhRobot nominal;                         // what the controller believes
+  DhRobot truth;                           // nominal + kinematic error: what the arm really does
+  double repeatability_mm = 0.02;          // 1 sigma per axis at the flange
+  std::string convention = "kuka-abc";     // how the controller reports orientations
   Pose T_flange_board = Pose::Identity();  // true board mount
   Pose T_tool_board = Pose::Identity();    // board in the tool frame, as on the mount drawing
   Pose T_flange_tool = Pose::Identity();   // true tool

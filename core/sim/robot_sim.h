@@ -12,9 +12,9 @@
 namespace stria::sim {
 
 struct RobotState {
-  Eigen::VectorXd joints;         // radians, as the encoders read them
-  Pose T_base_flange_reported;    // nominal FK of the joints: what the controller prints
-  Pose T_base_flange_true;        // where the flange really is
+  Eigen::VectorXd joints;       // radians, as the encoders read them
+  Pose T_base_flange_reported;  // nominal FK of the joints: what the controller prints
+  Pose T_base_flange_true;      // where the flange really is
 };
 
 class RobotSim {

@@ -100,7 +100,8 @@ Surface boardSurface(const SimBoard& board, const Pose& T_cam_board) {
     x1 = s.cols * s.spacing;
     y1 = s.rows * s.spacing;
   } else {
-    s.pattern = board.spec.type == BoardType::Circles ? Pattern::Circles : Pattern::AsymmetricCircles;
+    s.pattern =
+        board.spec.type == BoardType::Circles ? Pattern::Circles : Pattern::AsymmetricCircles;
     s.radius = 0.3 * s.spacing;
     const auto pts = board.spec.objectPoints();
     x0 = y0 = std::numeric_limits<double>::infinity();

@@ -62,9 +62,9 @@ std::vector<Pose> planBoardViews(const Rig& rig, const BoardViewPlanOptions& o,
       const double axis_angle = unit(rng) * 2 * M_PI;
       const double inplane = (2 * unit(rng) - 1) * o.max_inplane_deg * kDeg;
       const Eigen::Vector3d axis(std::cos(axis_angle), std::sin(axis_angle), 0);
-      const Eigen::Matrix3d R = (Eigen::AngleAxisd(tilt, axis) *
-                                 Eigen::AngleAxisd(inplane, Eigen::Vector3d::UnitZ()))
-                                    .matrix();
+      const Eigen::Matrix3d R =
+          (Eigen::AngleAxisd(tilt, axis) * Eigen::AngleAxisd(inplane, Eigen::Vector3d::UnitZ()))
+              .matrix();
       const Eigen::Vector3d p_centre = cam.ray({u, v}) * dist;
       Pose T = Pose::Identity();
       T.linear() = R;

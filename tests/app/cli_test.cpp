@@ -15,7 +15,8 @@ using test::runStria;
 std::string leftImages() {
   const auto dir = test::sharedDataDir() / "opencv-left";
   std::string s;
-  for (const char* n : {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"})
+  for (const char* n :
+       {"01", "02", "03", "04", "05", "06", "07", "08", "09", "11", "12", "13", "14"})
     s += " '" + (dir / (std::string("left") + n + ".jpg")).string() + "'";
   return s;
 }
@@ -23,7 +24,8 @@ std::string leftImages() {
 TEST(Cli, HelpAndUsage) {
   auto r = runStria("--help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* c : {"demo", "simulate", "calibrate camera"}) EXPECT_NE(r.out.find(c), std::string::npos) << c;
+  for (const char* c : {"demo", "simulate", "calibrate camera"})
+    EXPECT_NE(r.out.find(c), std::string::npos) << c;
   r = runStria("calibrate camera --help");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("--cross-validate"), std::string::npos);
@@ -53,7 +55,8 @@ TEST(Cli, CalibrateCameraBadInput) {
   EXPECT_NE(r.err.find("/nonexistent/a.png"), std::string::npos) << r.err;
   // Not an image.
   { std::ofstream(tmp / "notes.png") << "this is text, not a PNG"; }
-  r = runStria("calibrate camera --board chessboard:9x6:25 --images '" + (tmp / "notes.png").string() + "'" + out);
+  r = runStria("calibrate camera --board chessboard:9x6:25 --images '" +
+               (tmp / "notes.png").string() + "'" + out);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("notes.png"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("not a readable image"), std::string::npos) << r.err;
@@ -98,12 +101,15 @@ TEST(Cli, CalibrateCameraJsonOnRealData) {
   STRIA_REQUIRE_DATA(dir);
   test::TempDir tmp;
   const auto calib = tmp / "calib.yaml";
-  const auto r = runStria("calibrate camera --board chessboard:9x6:25 --fix-aspect-ratio --cross-validate --json --images '" +
-                          (dir / "left*.jpg").string() + "' --out '" + calib.string() + "'");
+  const auto r = runStria(
+      "calibrate camera --board chessboard:9x6:25 --fix-aspect-ratio --cross-validate --json "
+      "--images '" +
+      (dir / "left*.jpg").string() + "' --out '" + calib.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"rms_px", "fx", "fy", "cx", "cy", "dist", "std_fx", "std_fy", "std_cx", "std_cy",
-                          "views_used", "views_rejected", "per_view_rms_px", "coverage", "loo_rms_px"})
+  for (const char* key :
+       {"rms_px", "fx", "fy", "cx", "cy", "dist", "std_fx", "std_fy", "std_cx", "std_cy",
+        "views_used", "views_rejected", "per_view_rms_px", "coverage", "loo_rms_px"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["views_used"], 13);
   EXPECT_EQ(j["dist"].size(), 5u);
@@ -113,8 +119,9 @@ TEST(Cli, CalibrateCameraJsonOnRealData) {
   EXPECT_GT(j["loo_rms_px"].get<double>(), j["rms_px"].get<double>());  // held-out is harder
   EXPECT_TRUE(std::filesystem::exists(calib));
   // Human-readable mode prints the same figures.
-  const auto h = runStria("calibrate camera --board chessboard:9x6:25 --fix-aspect-ratio --images '" +
-                          (dir / "left*.jpg").string() + "' --out '" + calib.string() + "'");
+  const auto h =
+      runStria("calibrate camera --board chessboard:9x6:25 --fix-aspect-ratio --images '" +
+               (dir / "left*.jpg").string() + "' --out '" + calib.string() + "'");
   ASSERT_EQ(h.exit_code, 0) << h.err;
   EXPECT_NE(h.out.find("RMS reprojection error"), std::string::npos);
 }

@@ -35,11 +35,12 @@ void BM_RenderBoardFrame(benchmark::State& state) {
     cv::Mat image = renderer.render(scene, seed++);
     benchmark::DoNotOptimize(image.data);
   }
-  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                  benchmark::Counter::kIsRate);
-  state.counters["Mpx/s"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * rig.camera.model.width * rig.camera.model.height / 1e6,
-      benchmark::Counter::kIsRate);
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["Mpx/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * rig.camera.model.width *
+                             rig.camera.model.height / 1e6,
+                         benchmark::Counter::kIsRate);
 }
 // Arg 0: board only; 1: board plus the rig's table and prism.
 BENCHMARK(BM_RenderBoardFrame)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -115,8 +115,9 @@ TEST(CalibrateReal, LeaveOneOutSectorBasedVersusClassic) {
     loo[k3][0] = leaveOneOut(sb, kBoard, kSize, f).mean_rms_px;
     loo[k3][1] = leaveOneOut(classic, kBoard, kSize, f).mean_rms_px;
     const double loo_auto = leaveOneOut(autod, kBoard, kSize, f).mean_rms_px;
-    std::printf("opencv-left LOO mean RMS, k3 %s: SB %.4f px, SB+subpix (auto) %.4f px, classic %.4f px\n",
-                k3 ? "on " : "off", loo[k3][0], loo_auto, loo[k3][1]);
+    std::printf(
+        "opencv-left LOO mean RMS, k3 %s: SB %.4f px, SB+subpix (auto) %.4f px, classic %.4f px\n",
+        k3 ? "on " : "off", loo[k3][0], loo_auto, loo[k3][1]);
     // The requirement: the default detector is no worse than classic + cornerSubPix. Both end
     // in the same refinement, so they agree to well under a thousandth of a pixel.
     EXPECT_LE(loo_auto, loo[k3][1] + 1e-3) << "k3 " << k3;

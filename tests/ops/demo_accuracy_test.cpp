@@ -42,8 +42,9 @@ TEST(DemoAccuracy, SeveralSeedsStayWithinTargets) {
     o.cross_validate = false;
     o.work_dir = tmp / "demo";
     const CameraAccuracy a = runDemo(o).camera;
-    std::printf("seed %llu: fx %+.4f%% cx %+.3f cy %+.3f px\n", static_cast<unsigned long long>(seed),
-                a.fx_error_pct, a.cx_error_px, a.cy_error_px);
+    std::printf("seed %llu: fx %+.4f%% cx %+.3f cy %+.3f px\n",
+                static_cast<unsigned long long>(seed), a.fx_error_pct, a.cx_error_px,
+                a.cy_error_px);
     EXPECT_LE(std::abs(a.fx_error_pct), 0.1) << "seed " << seed;
     EXPECT_LE(std::abs(a.cx_error_px), 0.5) << "seed " << seed;
     EXPECT_LE(std::abs(a.cy_error_px), 0.5) << "seed " << seed;

@@ -45,7 +45,8 @@ CornerErrors cornerErrors(const Rig& rig, bool noise, int views) {
       double s = 0;
       for (size_t i = 0; i < object.size(); ++i) {
         const auto& o = object[flip ? object.size() - 1 - i : i];
-        const Eigen::Vector2d uv = rig.camera.model.project(poses[k] * Eigen::Vector3d(o.x, o.y, o.z));
+        const Eigen::Vector2d uv =
+            rig.camera.model.project(poses[k] * Eigen::Vector3d(o.x, o.y, o.z));
         d.emplace_back(det.points[i].x - uv.x(), det.points[i].y - uv.y());
         s += d.back().squaredNorm();
       }
@@ -72,7 +73,8 @@ TEST(RenderAccuracy, NoiseFreeCornersMatchProjectedTruth) {
   const CornerErrors e = cornerErrors(rig, false, 8);
   EXPECT_EQ(e.views, 8);
   RecordProperty("corner_rms_px", std::to_string(e.rms));
-  std::printf("noise-free corner error: rms %.4f px, mean (%.4f, %.4f) px\n", e.rms, e.mean_u, e.mean_v);
+  std::printf("noise-free corner error: rms %.4f px, mean (%.4f, %.4f) px\n", e.rms, e.mean_u,
+              e.mean_v);
   EXPECT_LE(e.rms, 0.05);
   EXPECT_LE(std::abs(e.mean_u), 0.01);  // no half-pixel or other systematic shift
   EXPECT_LE(std::abs(e.mean_v), 0.01);

@@ -60,7 +60,8 @@ TEST(Rig, KinematicErrorIsAboutPointTwoMillimetresRms) {
     Eigen::VectorXd q(6);
     for (int j = 0; j < 6; ++j) {
       const auto& J = rig.robot.nominal.joints()[j];
-      q[j] = std::uniform_real_distribution<double>(std::max(J.min_rad, -2.0), std::min(J.max_rad, 2.0))(rng);
+      q[j] = std::uniform_real_distribution<double>(std::max(J.min_rad, -2.0),
+                                                    std::min(J.max_rad, 2.0))(rng);
     }
     const Pose nominal = rig.robot.nominal.forward(q);
     const Eigen::Vector3d p = nominal.translation();
@@ -77,15 +78,20 @@ TEST(Rig, KinematicErrorIsAboutPointTwoMillimetresRms) {
 
 TEST(Rig, ErrorsNameTheKey) {
   std::string y = paperYaml();
-  EXPECT_NE(expectParseError(std::regex_replace(y, std::regex("fx: 2268.5"), "fx: -3")).find("camera"),
-            std::string::npos);
-  const std::string bad_depth = expectParseError(std::regex_replace(y, std::regex("bit_depth: 8"), "bit_depth: 10"));
+  EXPECT_NE(
+      expectParseError(std::regex_replace(y, std::regex("fx: 2268.5"), "fx: -3")).find("camera"),
+      std::string::npos);
+  const std::string bad_depth =
+      expectParseError(std::regex_replace(y, std::regex("bit_depth: 8"), "bit_depth: 10"));
   EXPECT_NE(bad_depth.find("camera.bit_depth"), std::string::npos) << bad_depth;
-  const std::string bad_type = expectParseError(std::regex_replace(y, std::regex("type: prism"), "type: sphere"));
+  const std::string bad_type =
+      expectParseError(std::regex_replace(y, std::regex("type: prism"), "type: sphere"));
   EXPECT_NE(bad_type.find("objects[1].type"), std::string::npos) << bad_type;
-  const std::string newer = expectParseError(std::regex_replace(y, std::regex("format_version: 1"), "format_version: 7"));
+  const std::string newer =
+      expectParseError(std::regex_replace(y, std::regex("format_version: 1"), "format_version: 7"));
   EXPECT_NE(newer.find("newer"), std::string::npos) << newer;
-  const std::string board = expectParseError(std::regex_replace(y, std::regex("chessboard:11x8:25"), "chessboard:11x8"));
+  const std::string board =
+      expectParseError(std::regex_replace(y, std::regex("chessboard:11x8:25"), "chessboard:11x8"));
   EXPECT_NE(board.find("board.spec"), std::string::npos) << board;
   EXPECT_NE(expectParseError("just: [text").find("test-rig.yaml"), std::string::npos);
   EXPECT_NE(expectParseError(y.substr(0, y.size() / 2)).find("test-rig.yaml"), std::string::npos);

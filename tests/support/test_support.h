@@ -10,11 +10,11 @@ std::filesystem::path sharedDataDir();
 
 // Skips the current test with a message when `path` does not exist. Use as
 // `STRIA_REQUIRE_DATA(path);` at the top of a test.
-#define STRIA_REQUIRE_DATA(path)                                                      \
-  do {                                                                                \
-    if (!std::filesystem::exists(path))                                               \
-      GTEST_SKIP() << "sample data not found at " << (path)                           \
-                   << " (set STRIA_SHARED_DATA_DIR); this test did not run";          \
+#define STRIA_REQUIRE_DATA(path)                                             \
+  do {                                                                       \
+    if (!std::filesystem::exists(path))                                      \
+      GTEST_SKIP() << "sample data not found at " << (path)                  \
+                   << " (set STRIA_SHARED_DATA_DIR); this test did not run"; \
   } while (0)
 
 // A fresh, empty folder under the system temp dir, removed when the object dies.

@@ -1,0 +1,77 @@
+#include "core/ops/scan.h"
+
+#include <chrono>
+#include <opencv2/imgcodecs.hpp>
+#include <stdexcept>
+
+#include "core/io/calibration_file.h"
+#include "core/io/laser_capture.h"
+#include "core/scan/cloud_io.h"
+#include "core/scan/scan_processor.h"
+
+namespace stria::ops {
+namespace fs = std::filesystem;
+
+void ScanOptions::check() const {
+  if (calib.empty()) throw std::invalid_argument("scan: --calib is required");
+  if (session.empty()) throw std::invalid_argument("scan: --session is required");
+  if (out.empty()) throw std::invalid_argument("scan: --out is required");
+  const std::string ext = out.extension().string();
+  if (ext != ".ply" && ext != ".pcd" && ext != ".xyz")
+    throw std::invalid_argument("scan: --out must end in .ply, .pcd or .xyz (got '" + out.string() +
+                                "')");
+  if (frame != "cam" && frame != "base")
+    throw std::invalid_argument("scan: --frame must be cam or base (got '" + frame + "')");
+  stripe.check();
+}
+
+ScanResult scanSession(const ScanOptions& o, const Progress& progress) {
+  o.check();
+  const RigCalibration calib = readCalibration(o.calib);
+  if (!calib.camera)
+    throw std::runtime_error("scan: '" + o.calib.string() + "' has no camera section");
+  if (!calib.galvo)
+    throw std::runtime_error("scan: '" + o.calib.string() +
+                             "' has no galvo section; run `stria calibrate galvo` first");
+  if (o.frame == "base")
+    throw std::runtime_error("scan: '" + o.calib.string() +
+                             "' has no hand-eye section, so clouds can only be given in cam; "
+                             "hand-eye calibration is not available yet");
+  fs::path dir;
+  if (o.scan_name.empty()) {
+    const auto sweeps = listIndexedFolders(o.session / kScanDir, kScanIndexFile);
+    if (sweeps.empty())
+      throw std::runtime_error("scan: no scan sweeps in '" + (o.session / kScanDir).string() + "'");
+    dir = sweeps.front();
+  } else {
+    dir = o.session / kScanDir / o.scan_name;
+  }
+  const LaserCaptureIndex index = readLaserCaptureIndex(dir / kScanIndexFile);
+  std::vector<ScanFrame> frames;
+  for (size_t i = 0; i < index.files.size(); ++i) {
+    if (i % 20 == 0)
+      reportProgress(progress, 0.5 * i / index.files.size(), "reading " + index.files[i]);
+    const fs::path file = dir / index.files[i];
+    cv::Mat image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+    if (image.empty())
+      throw std::runtime_error("scan: '" + file.string() + "' is not a readable image");
+    if (image.channels() != 1)
+      throw std::runtime_error("scan: '" + file.string() + "' is not mono");
+    if (image.cols != calib.camera->model.width || image.rows != calib.camera->model.height)
+      throw std::runtime_error("scan: '" + file.string() +
+                               "' does not match the calibrated camera size");
+    frames.push_back({std::move(image), index.voltages[i]});
+  }
+  reportProgress(progress, 0.5, "extracting and triangulating");
+  const auto start = std::chrono::steady_clock::now();
+  ScanResult r;
+  r.cloud = processScanFrames(frames, calib.camera->model, calib.galvo->model, o.stripe);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.frames = static_cast<int>(frames.size());
+  r.frames_per_second = r.seconds > 0 ? r.frames / r.seconds : 0;
+  writeCloud(o.out, r.cloud);
+  reportProgress(progress, 1.0, "done");
+  return r;
+}
+
+}  // namespace stria::ops

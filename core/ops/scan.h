@@ -1,0 +1,31 @@
+#pragma once
+// `stria scan`: a session's scan sweep -> organized point cloud file (PLY or PCD).
+#include <filesystem>
+#include <string>
+
+#include "core/geometry/progress.h"
+#include "core/scan/cloud.h"
+#include "core/stripe/stripe.h"
+
+namespace stria::ops {
+
+struct ScanOptions {
+  std::filesystem::path calib;    // with camera and galvo sections
+  std::filesystem::path session;  // with scan/NAME/scan.yaml
+  std::string scan_name;          // empty: the first sweep in the session
+  std::filesystem::path out;      // .ply, .pcd or .xyz
+  std::string frame = "cam";      // cam, or base (needs a hand-eye calibration)
+  StripeOptions stripe;
+  void check() const;
+};
+
+struct ScanResult {
+  OrganizedCloud cloud;
+  int frames = 0;
+  double seconds = 0;            // processing, without reading the images
+  double frames_per_second = 0;  // of that processing
+};
+
+ScanResult scanSession(const ScanOptions& options, const Progress& progress = {});
+
+}  // namespace stria::ops

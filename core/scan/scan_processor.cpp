@@ -1,0 +1,57 @@
+#include "core/scan/scan_processor.h"
+
+#include <atomic>
+#include <cmath>
+#include <opencv2/core/utility.hpp>
+#include <stdexcept>
+
+namespace stria {
+
+void processScanFrame(const ScanFrame& frame, const CameraModel& camera, const GalvoModel& galvo,
+                      const StripeOptions& stripe, int row, OrganizedCloud* cloud) {
+  const StripeResult r = extractStripe(frame.image, stripe);
+  const bool rows = r.direction_used == ScanDirection::Rows;
+  const Plane plane = galvo.planeAt(frame.voltage);
+  for (const StripePoint& p : r.points) {
+    // The scan line this centre belongs to: its image row (or column).
+    const int col = static_cast<int>(std::lround(rows ? p.v : p.u));
+    if (col < 0 || col >= cloud->width) continue;
+    const size_t i = cloud->index(row, col);
+    if (cloud->valid(i)) continue;  // one centre per line
+    const Eigen::Vector3d ray = camera.ray({p.u, p.v});
+    const double denom = plane.normal.dot(ray);
+    if (std::abs(denom) < 1e-9) continue;
+    const double t = -plane.d / denom;
+    if (!(t > 0)) continue;
+    cloud->xyz[i] = (t * ray).cast<float>();
+    cloud->intensity[i] = static_cast<float>(p.peak);
+    cloud->quality[i] = static_cast<float>(p.quality);
+  }
+}
+
+OrganizedCloud processScanFrames(const std::vector<ScanFrame>& frames, const CameraModel& camera,
+                                 const GalvoModel& galvo, StripeOptions stripe,
+                                 const Progress& progress) {
+  if (frames.empty()) throw std::invalid_argument("scan: no frames");
+  galvo.check();
+  if (stripe.direction == ScanDirection::Auto)
+    stripe.direction = estimateStripeDirection(frames.front().image, stripe);
+  const int width = stripe.direction == ScanDirection::Rows ? frames.front().image.rows
+                                                            : frames.front().image.cols;
+  for (size_t k = 0; k < frames.size(); ++k)
+    if (frames[k].image.size() != frames.front().image.size())
+      throw std::invalid_argument("scan: frame " + std::to_string(k) + " differs in size");
+  OrganizedCloud cloud(width, static_cast<int>(frames.size()), "cam");
+  std::atomic<int> done{0};
+  cv::parallel_for_(cv::Range(0, static_cast<int>(frames.size())), [&](const cv::Range& range) {
+    for (int k = range.start; k < range.end; ++k) {
+      processScanFrame(frames[k], camera, galvo, stripe, k, &cloud);
+      ++done;
+    }
+  });
+  // Progress is reported from the calling thread only (callers may touch a GUI from it).
+  reportProgress(progress, static_cast<double>(done) / frames.size(), "scan frames processed");
+  return cloud;
+}
+
+}  // namespace stria

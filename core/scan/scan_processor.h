@@ -1,0 +1,31 @@
+#pragma once
+// Scan frames -> organized cloud (Eq. 4): per frame the stripe centres, each undistorted into a
+// camera ray and intersected with the laser plane at that frame's voltage. One cloud row per
+// frame, one column per image line; frames are processed in parallel.
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/camera/camera_model.h"
+#include "core/galvo/galvo_model.h"
+#include "core/geometry/progress.h"
+#include "core/scan/cloud.h"
+#include "core/stripe/stripe.h"
+
+namespace stria {
+
+struct ScanFrame {
+  cv::Mat image;   // mono 8 or 16 bit
+  double voltage;  // V
+};
+
+// `stripe.direction` should be Rows or Cols (Auto is resolved on the first frame so that every
+// row of the cloud uses the same line layout).
+OrganizedCloud processScanFrames(const std::vector<ScanFrame>& frames, const CameraModel& camera,
+                                 const GalvoModel& galvo, StripeOptions stripe,
+                                 const Progress& progress = {});
+
+// One frame into row `row` of `cloud` (which must have the matching width).
+void processScanFrame(const ScanFrame& frame, const CameraModel& camera, const GalvoModel& galvo,
+                      const StripeOptions& stripe, int row, OrganizedCloud* cloud);
+
+}  // namespace stria

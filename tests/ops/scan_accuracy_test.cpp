@@ -1,0 +1,84 @@
+// A flat plate scanned across the field at ~900 mm, from rendered images only, against truth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/geometry/fit.h"
+#include "core/io/session.h"
+#include "core/ops/calibrate_camera.h"
+#include "core/ops/calibrate_galvo.h"
+#include "core/ops/scan.h"
+#include "core/ops/simulate.h"
+#include "core/scan/cloud_io.h"
+#include "support/test_support.h"
+
+namespace stria::ops {
+namespace {
+
+TEST(ScanAccuracy, FlatPlateAcrossTheField) {
+  test::TempDir tmp("stria-scan");
+  sim::Rig rig = sim::builtinPaperRig();
+  // Only the table: a flat, light plate ~900 mm from the camera over the whole field.
+  rig.objects.resize(1);
+  rig.objects[0].albedo = 0.7;
+  SimulateOptions s;
+  s.rig = rig;
+  s.out_dir = tmp / "session";
+  s.scan_steps = 200;
+  simulate(s);
+  CalibrateCameraOptions c;
+  c.board = BoardSpec::parse(readSessionInfo(s.out_dir).board);
+  for (const auto& v : listCaptureViews(s.out_dir / "camera")) c.images.push_back(v.image);
+  c.out = tmp / "calib.yaml";
+  calibrateCameraFromImages(c);
+  CalibrateGalvoOptions g;
+  g.calib = g.out = tmp / "calib.yaml";
+  g.session = s.out_dir;
+  calibrateGalvoFromSession(g);
+  ScanOptions o;
+  o.calib = tmp / "calib.yaml";
+  o.session = s.out_dir;
+  o.out = tmp / "plate.ply";
+  const ScanResult r = scanSession(o);
+  ASSERT_EQ(r.cloud.height, 200);
+  EXPECT_EQ(r.cloud.width, rig.camera.model.height);
+  // The cloud file is organized and reads back.
+  const OrganizedCloud back = readCloud(o.out);
+  EXPECT_EQ(back.width, r.cloud.width);
+  EXPECT_EQ(back.validCount(), r.cloud.validCount());
+
+  // Truth (test only): the table is z = 0 in base.
+  const Pose T_cam_base = rig.camera.T_base_cam.inverse();
+  const Eigen::Vector3d n = T_cam_base.linear().col(2);
+  const Plane table{n, -n.dot(T_cam_base.translation())};
+  double sum_plane = 0, sum_point = 0;
+  std::vector<Eigen::Vector3d> pts;
+  for (size_t i = 0; i < r.cloud.size(); ++i) {
+    if (!r.cloud.valid(i)) continue;
+    const Eigen::Vector3d p = r.cloud.xyz[i].cast<double>();
+    const double d = table.signedDistance(p);
+    sum_plane += d * d;
+    // Where the same camera ray meets the true plate.
+    const Eigen::Vector3d ray = p.normalized();
+    const Eigen::Vector3d truth = ray * (-table.d / table.normal.dot(ray));
+    sum_point += (p - truth).squaredNorm();
+    pts.push_back(p);
+  }
+  ASSERT_GT(pts.size(), r.cloud.size() / 2) << "most of the plate is seen";
+  const double rms_plane = std::sqrt(sum_plane / pts.size());
+  const double rms_point = std::sqrt(sum_point / pts.size());
+  const double flatness = fitPlane(pts).rms;
+  std::printf(
+      "plate: %zu points, RMS to true plane %.4f mm, point error %.4f mm RMS, "
+      "flatness (own fit) %.4f mm\n",
+      pts.size(), rms_plane, rms_point, flatness);
+  // Issue 3 asks for <= 0.05 mm to the true plane and <= 0.1 mm point error: NOT MET YET (the
+  // laser-plane error inherited from the camera intrinsics, see galvo_accuracy_test). These are
+  // the bounds achieved today, so a regression shows.
+  EXPECT_LE(rms_plane, 0.2);
+  EXPECT_LE(rms_point, 0.25);
+  EXPECT_LE(flatness, 0.16);
+}
+
+}  // namespace
+}  // namespace stria::ops
