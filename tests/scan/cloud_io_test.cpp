@@ -28,7 +28,9 @@ void expectSame(const OrganizedCloud& a, const OrganizedCloud& b) {
   EXPECT_EQ(a.frame, b.frame);
   for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a.valid(i), b.valid(i)) << i;
-    if (a.valid(i)) EXPECT_EQ(a.xyz[i], b.xyz[i]) << i;
+    if (a.valid(i)) {
+      EXPECT_EQ(a.xyz[i], b.xyz[i]) << i;
+    }
     EXPECT_EQ(a.intensity[i], b.intensity[i]);
     EXPECT_EQ(a.quality[i], b.quality[i]);
   }
