@@ -29,6 +29,7 @@ int runCalibrateGalvo(Args& args) {
     }
   }
   o.quadratic_phi = args.flag("--quadratic");
+  o.model_jitter = args.flag("--model-jitter");
   o.inlier_threshold_mm = args.number("--inlier-mm", o.inlier_threshold_mm);
   o.stripe.min_peak = args.number("--min-peak", o.stripe.min_peak);
   const bool json = args.flag("--json");

@@ -5,18 +5,26 @@ namespace stria::cli {
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"demo", "run the method on the virtual rig and report its accuracy against the truth",
-       "usage: stria demo [--rig RIG.yaml] [--seed N] [--views N] [--work DIR] [--json]\n"
+       "usage: stria demo [--rig RIG.yaml] [--seed N] [--views N] [--galvo-poses N]\n"
+       "                  [--scan-steps N] [--galvo-model paper|mirror] [--work DIR] [--json]\n"
        "\n"
-       "Renders a session from the virtual rig (default: the built-in paper rig), calibrates\n"
-       "from the rendered images only, and prints estimated against true values with errors.\n"
+       "Renders a session from the virtual rig (default: the built-in paper rig), then from the\n"
+       "rendered images only: calibrates the camera, the galvo's laser planes, scans the rig's\n"
+       "objects; and prints estimated against true values with errors.\n"
        "\n"
-       "  --rig FILE   rig file (docs/rig-file.md); default resources/rigs/paper.yaml, built in\n"
-       "  --seed N     random seed for poses and noise (default 1); same seed, same images\n"
-       "  --views N    camera-calibration views (default 20)\n"
-       "  --work DIR   where the session and calibration go (empty or new; default a new\n"
-       "               folder under the temp dir, printed and kept)\n"
-       "  --json       one JSON object on stdout: rig, seed, session, calibration,\n"
-       "               camera {true, estimated, rms_px, loo_rms_px, views_used, errors}\n",
+       "  --rig FILE        rig file (docs/rig-file.md); default the built-in paper rig\n"
+       "  --seed N          random seed for poses and noise (default 1); same seed, same images\n"
+       "  --views N         camera-calibration views (default 20)\n"
+       "  --galvo-poses N   galvo board poses (default 4; 0 skips galvo and scan)\n"
+       "  --scan-steps N    scan frames (default 400; 0 skips the scan)\n"
+       "  --galvo-model M   paper (default) or mirror\n"
+       "  --work DIR        where the session, calibration and cloud go (empty or new; default\n"
+       "                    a new folder under the temp dir, printed and kept)\n"
+       "  --json            one JSON object on stdout: rig, seed, session, calibration,\n"
+       "                    camera {true, estimated, rms_px, loo_rms_px, views_used, errors},\n"
+       "                    galvo {model, rms_mm, holdout_rms_mm, comparison,\n"
+       "                    calibrated_voltages, between_voltages}, scan {frames, points,\n"
+       "                    valid_points, frames_per_second, cloud, plate}\n",
        runDemo},
       {"simulate", "render a session folder (images, robot poses, ground truth) from a rig",
        "usage: stria simulate --out DIR [--rig RIG.yaml] [--seed N] [--views N]\n"
@@ -66,7 +74,7 @@ const std::vector<Command>& commands() {
       {"calibrate galvo", "calibrate the galvo's laser planes from a session's galvo captures",
        "usage: stria calibrate galvo --calib CALIB.yaml --session DIR --out CALIB.yaml\n"
        "                             [--model paper|mirror] [--quadratic] [--inlier-mm X]\n"
-       "                             [--min-peak DN] [--json]\n"
+       "                             [--min-peak DN] [--model-jitter] [--json]\n"
        "\n"
        "For every board pose in DIR/galvo/: the board pose from the laser-off image, stripe\n"
        "centres on the board from each laser-on image (minus the laser-off image), camera rays\n"
@@ -82,6 +90,8 @@ const std::vector<Command>& commands() {
        "  --quadratic      phi(U) quadratic instead of linear\n"
        "  --inlier-mm X    RANSAC inlier threshold of the plane fits (default 0.5)\n"
        "  --min-peak DN    stripe peak above background (default 30)\n"
+       "  --model-jitter   give each voltage its own random angle in the refinement (for galvos\n"
+       "                   whose repeatability dominates the plane-fit noise)\n"
        "  --json           model, axis_dir, axis_point_mm, phi_coeffs, u0, voltages,\n"
        "                   plane_rms_mm, rms_mm, holdout_rms_mm, comparison, skipped_*\n",
        runCalibrateGalvo},

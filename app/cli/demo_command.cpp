@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -37,6 +38,27 @@ void printHuman(const ops::DemoResult& r, const sim::Rig& rig) {
   std::printf("  RMS reprojection %.4f px, leave-one-out %.4f px\n", a.rms_px, a.loo_rms_px);
   std::printf("  largest image displacement between estimated and true model: %.4f px\n",
               a.max_model_difference_px);
+  if (r.galvo) {
+    const auto& g = *r.galvo;
+    std::printf("\nGalvo laser planes (%s model, %d voltages, %.1f s)\n", g.model.c_str(),
+                g.voltages, g.seconds);
+    std::printf("  point-to-plane RMS %.4f mm, held-out voltages %.4f mm (%s model: %.4f / %.4f)\n",
+                g.rms_mm, g.holdout_rms_mm, g.other_model.c_str(), g.other_rms_mm,
+                g.other_holdout_rms_mm);
+    std::printf("  vs true planes, at calibrated voltages: angle <= %.4f deg, offset <= %.4f mm\n",
+                g.calibrated.worst_angle_deg, g.calibrated.worst_offset_mm);
+    std::printf("  vs true planes, midway between them:   angle <= %.4f deg, offset <= %.4f mm\n",
+                g.between.worst_angle_deg, g.between.worst_offset_mm);
+  }
+  if (r.scan) {
+    const auto& s = *r.scan;
+    std::printf("\nScan of the rig's objects: %d frames, %zu of %zu cloud cells valid, %.0f frames/s\n",
+                s.frames, s.valid_points, s.points, s.frames_per_second);
+    std::printf("  table (flat plate across the field, %zu points): RMS to true plane %.4f mm, "
+                "point error %.4f mm RMS, flatness %.4f mm\n",
+                s.table.points, s.table.rms_to_plane_mm, s.table.point_rms_mm, s.table.flatness_mm);
+    std::printf("  cloud: %s\n", s.cloud_file.c_str());
+  }
 }
 
 }  // namespace
@@ -46,6 +68,15 @@ int runDemo(Args& args) {
   o.rig = rigOption(args);
   o.seed = static_cast<uint64_t>(args.integer("--seed", 1));
   o.camera_views = static_cast<int>(args.integer("--views", 20));
+  o.galvo_poses = static_cast<int>(args.integer("--galvo-poses", 4));
+  o.scan_steps = static_cast<int>(args.integer("--scan-steps", 400));
+  if (auto m = args.value("--galvo-model")) {
+    try {
+      o.galvo_model = galvoModelTypeFromString(*m);
+    } catch (const std::invalid_argument&) {
+      throw UsageError("demo: --galvo-model must be paper or mirror");
+    }
+  }
   const auto work = args.value("--work");
   const bool json = args.flag("--json");
   args.finish();
@@ -56,7 +87,7 @@ int runDemo(Args& args) {
     return 0;
   }
   const auto& a = r.camera;
-  printJson({{"rig", o.rig.name},
+  nlohmann::json j({{"rig", o.rig.name},
              {"seed", o.seed},
              {"session", r.session_dir.string()},
              {"calibration", r.calibration_file.string()},
@@ -73,6 +104,38 @@ int runDemo(Args& args) {
                  {"cy_px", a.cy_error_px},
                  {"max_model_difference_px", a.max_model_difference_px}}}}},
              {"seconds", {{"simulate", r.simulate_seconds}, {"calibrate", r.calibrate_seconds}}}});
+  auto nanToNull = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  if (r.galvo) {
+    const auto& g = *r.galvo;
+    j["galvo"] = {{"model", g.model},
+                  {"voltages", g.voltages},
+                  {"rms_mm", g.rms_mm},
+                  {"holdout_rms_mm", nanToNull(g.holdout_rms_mm)},
+                  {"comparison",
+                   {{"model", g.other_model},
+                    {"rms_mm", g.other_rms_mm},
+                    {"holdout_rms_mm", nanToNull(g.other_holdout_rms_mm)}}},
+                  {"calibrated_voltages",
+                   {{"max_angle_error_deg", g.calibrated.worst_angle_deg},
+                    {"max_offset_error_mm", g.calibrated.worst_offset_mm}}},
+                  {"between_voltages",
+                   {{"max_angle_error_deg", g.between.worst_angle_deg},
+                    {"max_offset_error_mm", g.between.worst_offset_mm}}}};
+  }
+  if (r.scan) {
+    const auto& s = *r.scan;
+    j["scan"] = {{"frames", s.frames},
+                 {"points", s.points},
+                 {"valid_points", s.valid_points},
+                 {"frames_per_second", s.frames_per_second},
+                 {"cloud", s.cloud_file.string()},
+                 {"plate",
+                  {{"points", s.table.points},
+                   {"rms_to_true_plane_mm", s.table.rms_to_plane_mm},
+                   {"point_error_rms_mm", s.table.point_rms_mm},
+                   {"flatness_mm", s.table.flatness_mm}}}};
+  }
+  printJson(j);
   return 0;
 }
 

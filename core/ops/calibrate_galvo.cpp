@@ -47,6 +47,7 @@ GalvoCalibration solve(const std::vector<LaserPlaneObservation>& obs,
   g.model = model;
   g.quadratic_phi = o.quadratic_phi;
   g.inlier_threshold_mm = o.inlier_threshold_mm;
+  g.model_jitter = o.model_jitter;
   if (model == GalvoModelType::Paper) return calibrateGalvo(obs, g);
   // The mirror model needs the side the laser comes from (incidence +45 or -45 degrees in the
   // galvo frame); the data tell which, so fit both and keep the better one.

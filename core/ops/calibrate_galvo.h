@@ -21,6 +21,10 @@ struct CalibrateGalvoOptions {
   GalvoModelType model = GalvoModelType::Paper;
   bool quadratic_phi = false;
   double inlier_threshold_mm = 0.5;
+  // Model each voltage's own random angle (galvo non-repeatability) in the refinement. Off by
+  // default: on the shipped rig the per-voltage scatter is mostly board-pose error, which this
+  // would mistake for jitter (measured: the mirror fit degrades from 0.018 to 0.05 mm held-out).
+  bool model_jitter = false;
   StripeOptions stripe;  // defaults suit the shipped rig; mask is set per board pose
   void check() const;
 };

@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "core/io/session.h"
+#include "core/ops/calibrate_galvo.h"
+#include "core/ops/scan.h"
 #include "core/ops/simulate.h"
 #include "core/sim/ground_truth.h"
 
@@ -55,9 +57,10 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   sim.out_dir = r.session_dir;
   sim.seed = o.seed;
   sim.camera_views = o.camera_views;
-  sim.galvo_poses = 0;  // the scanner steps join the demo with their operations
-  sim.scan_steps = 0;
-  simulate(sim, scaled(progress, 0.0, 0.6));
+  sim.galvo_poses = o.galvo_poses;
+  sim.galvo_voltages = o.galvo_voltages;
+  sim.scan_steps = o.galvo_poses > 0 ? o.scan_steps : 0;
+  simulate(sim, scaled(progress, 0.0, 0.5));
   r.simulate_seconds = seconds(t0);
 
   // Calibrate from what is on disk only: the images and the session's board description.
@@ -69,7 +72,7 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
     cal.images.push_back(v.image);
   cal.cross_validate = o.cross_validate;
   cal.out = r.calibration_file;
-  const CalibrateCameraResult cr = calibrateCameraFromImages(cal, scaled(progress, 0.6, 1.0));
+  const CalibrateCameraResult cr = calibrateCameraFromImages(cal, scaled(progress, 0.5, 0.75));
   r.calibrate_seconds = seconds(t0);
 
   // The accuracy report: compare with the truth the rig rendered.
@@ -85,6 +88,46 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   a.cy_error_px = a.estimated.cy - a.truth.cy;
   a.max_model_difference_px = modelDifference(a.truth, a.estimated);
   a.views_used = static_cast<int>(cr.used_files.size());
+  if (o.galvo_poses == 0) return r;
+
+  t0 = std::chrono::steady_clock::now();
+  CalibrateGalvoOptions gal;
+  gal.calib = gal.out = r.calibration_file;
+  gal.session = r.session_dir;
+  gal.model = o.galvo_model;
+  const CalibrateGalvoResult gr = calibrateGalvoFromSession(gal, scaled(progress, 0.75, 0.9));
+  GalvoAccuracy g;
+  g.seconds = seconds(t0);
+  g.model = toString(gr.calibration.model.type);
+  g.other_model = toString(gr.other.model.type);
+  g.voltages = static_cast<int>(gr.calibration.planes.size());
+  g.rms_mm = gr.calibration.rms_mm;
+  g.holdout_rms_mm = gr.calibration.holdout_rms_mm;
+  g.other_rms_mm = gr.other.rms_mm;
+  g.other_holdout_rms_mm = gr.other.holdout_rms_mm;
+  std::vector<double> calibrated, between;
+  for (const auto& p : gr.calibration.planes) calibrated.push_back(p.voltage);
+  for (size_t i = 0; i + 1 < calibrated.size(); ++i)
+    between.push_back(0.5 * (calibrated[i] + calibrated[i + 1]));
+  g.calibrated = galvoPlaneErrors(o.rig, gr.calibration.model, calibrated);
+  g.between = galvoPlaneErrors(o.rig, gr.calibration.model, between);
+  r.galvo = g;
+  if (o.scan_steps == 0) return r;
+
+  ScanOptions sc;
+  sc.calib = r.calibration_file;
+  sc.session = r.session_dir;
+  sc.out = o.work_dir / "scan.ply";
+  const ScanResult sr = scanSession(sc, scaled(progress, 0.9, 1.0));
+  ScanAccuracy s;
+  s.frames = sr.frames;
+  s.points = sr.cloud.size();
+  s.valid_points = sr.cloud.validCount();
+  s.frames_per_second = sr.frames_per_second;
+  s.cloud_file = sc.out;
+  // Table points only: within 3 mm of the true table plane (the prism stands 40 mm tall).
+  s.table = planeScanErrors(sr.cloud, tablePlaneInCamera(o.rig), 3.0);
+  r.scan = s;
   return r;
 }
 

@@ -7,6 +7,7 @@
 
 #include "core/camera/camera_model.h"
 #include "core/geometry/progress.h"
+#include "core/ops/accuracy.h"
 #include "core/ops/calibrate_camera.h"
 #include "core/sim/rig.h"
 
@@ -16,7 +17,11 @@ struct DemoOptions {
   sim::Rig rig;
   uint64_t seed = 1;
   int camera_views = 20;
-  bool cross_validate = true;      // leave-one-out RMS (20 extra solves)
+  bool cross_validate = true;  // leave-one-out RMS (20 extra solves)
+  int galvo_poses = 4;         // 0 skips the galvo and scan steps
+  int galvo_voltages = 11;
+  int scan_steps = 400;        // 0 skips the scan
+  GalvoModelType galvo_model = GalvoModelType::Paper;
   std::filesystem::path work_dir;  // session and calibration go here; must be empty or absent
   void check() const;
 };
@@ -33,10 +38,28 @@ struct CameraAccuracy {
   int views_used = 0;
 };
 
+struct GalvoAccuracy {
+  std::string model, other_model;
+  int voltages = 0;
+  double rms_mm = 0, holdout_rms_mm = 0, other_rms_mm = 0, other_holdout_rms_mm = 0;
+  PlaneErrors calibrated, between;  // at the calibrated voltages and midway between them
+  double seconds = 0;
+};
+
+struct ScanAccuracy {
+  int frames = 0;
+  size_t points = 0, valid_points = 0;
+  double frames_per_second = 0;
+  SurfaceErrors table;  // the rig's table, a flat plate across the field
+  std::filesystem::path cloud_file;
+};
+
 struct DemoResult {
   std::filesystem::path session_dir;
   std::filesystem::path calibration_file;
   CameraAccuracy camera;
+  std::optional<GalvoAccuracy> galvo;
+  std::optional<ScanAccuracy> scan;
   double simulate_seconds = 0, calibrate_seconds = 0;
 };
 

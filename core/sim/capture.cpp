@@ -136,7 +136,7 @@ std::vector<Pose> planGalvoBoards(CaptureContext& ctx, int poses) {
       const double side = (k % 2 == 0) ? 0.15 + inward : 0.85 - inward;
       const double u = cam.width * (side + 0.02 * (unit(rng) - 0.5));
       const double v = cam.height * (0.5 + 0.1 * (unit(rng) - 0.5));
-      const double dist = ((k / 2) % 2 == 0 ? 820.0 : 720.0) + 40 * (unit(rng) - 0.5);
+      const double dist = ((k / 2) % 2 == 0 ? 850.0 : 670.0) + 30 * (unit(rng) - 0.5);
       const double tilt = (10 + 20 * unit(rng)) * M_PI / 180;
       const double axis = unit(rng) * 2 * M_PI;
       Pose T = Pose::Identity();

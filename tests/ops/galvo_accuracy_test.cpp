@@ -5,36 +5,14 @@
 
 #include "core/io/calibration_file.h"
 #include "core/io/session.h"
+#include "core/ops/accuracy.h"
 #include "core/ops/calibrate_camera.h"
 #include "core/ops/calibrate_galvo.h"
 #include "core/ops/simulate.h"
-#include "core/sim/galvo_sim.h"
 #include "support/test_support.h"
 
 namespace stria::ops {
 namespace {
-
-struct PlaneErrors {
-  double worst_angle_deg = 0, worst_offset_mm = 0;
-};
-
-// Angle between the planes' normals, and the distance from the true plane to the estimated one
-// at the true plane's point nearest to (0, 0, 900) mm (the middle of the working volume).
-PlaneErrors compare(const sim::Rig& rig, const GalvoModel& model,
-                    const std::vector<double>& voltages) {
-  PlaneErrors e;
-  for (double u : voltages) {
-    const sim::LaserSheet truth = sim::laserSheetAtAngle(rig, sim::mirrorAngle(rig.galvo, u));
-    const Plane est = model.planeAt(u);
-    const double angle =
-        std::acos(std::min(1.0, std::abs(truth.normal.dot(est.normal)))) * 180 / M_PI;
-    Eigen::Vector3d p(0, 0, 900);
-    p -= truth.normal * (truth.normal.dot(p) + truth.d);
-    e.worst_angle_deg = std::max(e.worst_angle_deg, angle);
-    e.worst_offset_mm = std::max(e.worst_offset_mm, std::abs(est.signedDistance(p)));
-  }
-  return e;
-}
 
 class GalvoAccuracy : public ::testing::Test {
  protected:
@@ -77,8 +55,8 @@ void checkModel(GalvoModelType type, const std::filesystem::path& dir, Bounds bo
   for (const auto& p : r.calibration.planes) calibrated.push_back(p.voltage);
   for (size_t i = 0; i + 1 < calibrated.size(); ++i)
     between.push_back(0.5 * (calibrated[i] + calibrated[i + 1]));
-  const PlaneErrors a = compare(rig, r.calibration.model, calibrated);
-  const PlaneErrors b = compare(rig, r.calibration.model, between);
+  const PlaneErrors a = galvoPlaneErrors(rig, r.calibration.model, calibrated);
+  const PlaneErrors b = galvoPlaneErrors(rig, r.calibration.model, between);
   std::printf(
       "%s model: %zu voltages, rms %.4f mm, holdout %.4f mm; calibrated: angle %.4f deg "
       "offset %.4f mm; between: angle %.4f deg offset %.4f mm\n",

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "core/geometry/fit.h"
+#include "core/ops/accuracy.h"
 #include "core/io/session.h"
 #include "core/ops/calibrate_camera.h"
 #include "core/ops/calibrate_galvo.h"
@@ -47,31 +47,13 @@ TEST(ScanAccuracy, FlatPlateAcrossTheField) {
   EXPECT_EQ(back.width, r.cloud.width);
   EXPECT_EQ(back.validCount(), r.cloud.validCount());
 
-  // Truth (test only): the table is z = 0 in base.
-  const Pose T_cam_base = rig.camera.T_base_cam.inverse();
-  const Eigen::Vector3d n = T_cam_base.linear().col(2);
-  const Plane table{n, -n.dot(T_cam_base.translation())};
-  double sum_plane = 0, sum_point = 0;
-  std::vector<Eigen::Vector3d> pts;
-  for (size_t i = 0; i < r.cloud.size(); ++i) {
-    if (!r.cloud.valid(i)) continue;
-    const Eigen::Vector3d p = r.cloud.xyz[i].cast<double>();
-    const double d = table.signedDistance(p);
-    sum_plane += d * d;
-    // Where the same camera ray meets the true plate.
-    const Eigen::Vector3d ray = p.normalized();
-    const Eigen::Vector3d truth = ray * (-table.d / table.normal.dot(ray));
-    sum_point += (p - truth).squaredNorm();
-    pts.push_back(p);
-  }
-  ASSERT_GT(pts.size(), r.cloud.size() / 2) << "most of the plate is seen";
-  const double rms_plane = std::sqrt(sum_plane / pts.size());
-  const double rms_point = std::sqrt(sum_point / pts.size());
-  const double flatness = fitPlane(pts).rms;
-  std::printf(
-      "plate: %zu points, RMS to true plane %.4f mm, point error %.4f mm RMS, "
-      "flatness (own fit) %.4f mm\n",
-      pts.size(), rms_plane, rms_point, flatness);
+  // Truth (test only): the table plane.
+  const SurfaceErrors e = planeScanErrors(r.cloud, tablePlaneInCamera(rig), 5.0);
+  ASSERT_GT(e.points, r.cloud.size() / 2) << "most of the plate is seen";
+  const double rms_plane = e.rms_to_plane_mm, rms_point = e.point_rms_mm, flatness = e.flatness_mm;
+  std::printf("plate: %zu points, RMS to true plane %.4f mm, point error %.4f mm RMS, "
+              "flatness (own fit) %.4f mm\n",
+              e.points, rms_plane, rms_point, flatness);
   // Issue 3 asks for <= 0.05 mm to the true plane and <= 0.1 mm point error: NOT MET YET (the
   // laser-plane error inherited from the camera intrinsics, see galvo_accuracy_test). These are
   // the bounds achieved today, so a regression shows.
