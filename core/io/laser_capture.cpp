@@ -17,6 +17,7 @@ void writeLaserCaptureIndex(const fs::path& file, const LaserCaptureIndex& index
     f << "format_version" << 1;
     f << "exposure" << index.exposure;
     writeYamlString(f, "laser_off", index.laser_off);
+    f << "laser_off_exposure" << index.laser_off_exposure;
     f << "voltages" << index.voltages;
     f << "files"
       << "[";
@@ -35,6 +36,9 @@ LaserCaptureIndex readLaserCaptureIndex(const fs::path& file) {
                                  ": written by a newer Stria (this one reads 1)");
   idx.exposure = m.has("exposure") ? m.getReal("exposure") : 1.0;
   idx.laser_off = m.getString("laser_off", "");
+  idx.laser_off_exposure = m.has("laser_off_exposure") ? m.getReal("laser_off_exposure") : idx.exposure;
+  if (!(idx.exposure > 0) || !(idx.laser_off_exposure > 0))
+    m.fail("exposure", "exposures must be positive");
   idx.voltages = m.has("voltages") ? m.getReals("voltages") : std::vector<double>{};
   const cv::FileNode files = m.raw("files");
   if (!files.empty() && !files.isSeq()) m.fail("files", "must be a sequence of file names");

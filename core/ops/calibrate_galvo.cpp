@@ -116,9 +116,18 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
       if (on.size() != off.size() || on.type() != off.type())
         throw std::runtime_error("calibrate galvo: '" + (poses[k] / index.files[i]).string() +
                                  "' differs in size or depth from " + index.laser_off);
-      // The laser alone: the board's print and the ambient light cancel out.
+      // The laser alone: the board's print and the ambient light cancel out (the laser-off
+      // image scaled to the laser image's exposure).
       cv::Mat laser;
-      cv::subtract(on, off, laser);
+      if (index.laser_off_exposure == index.exposure) {
+        cv::subtract(on, off, laser);
+      } else {
+        cv::Mat on_f, off_f;
+        on.convertTo(on_f, CV_32F);
+        off.convertTo(off_f, CV_32F, index.exposure / index.laser_off_exposure);
+        cv::Mat diff = cv::max(on_f - off_f, 0.0);
+        diff.convertTo(laser, on.type());
+      }
       const StripeResult sr = extractStripe(laser, stripe);
       auto& obs = by_voltage[index.voltages[i]];
       obs.voltage = index.voltages[i];

@@ -34,11 +34,11 @@ class GalvoAccuracy : public ::testing::Test {
 };
 test::TempDir* GalvoAccuracy::tmp_ = nullptr;
 
-// Issue 3 asks for <= 0.01 deg and <= 0.02 mm at every voltage. NOT MET YET: with intrinsics
-// from 20 rendered views (fx std ~0.2 px), the rays are off enough to put stripe points ~0.02 mm
-// from the true sheet, and the paper model lands at ~0.013 deg / ~0.06 mm; the mirror model's
-// fit is worse still on this data. The bounds below are what is achieved today, so a regression
-// shows; the figures are printed. See the issue note.
+// Issue 3 asks for <= 0.01 deg and <= 0.02 mm at every voltage. The angle is met by the mirror
+// model; the offset is NOT MET YET: with intrinsics from 20 rendered views the rays put stripe
+// points ~0.02 mm off the true sheet (with the true intrinsics they are within 0.003 mm), and
+// the planes land at ~0.04 mm (mirror) / ~0.05 mm (paper). The bounds below are what is
+// achieved today, so a regression shows; the figures are printed. See the issue note.
 struct Bounds {
   double angle_deg, offset_mm;
 };
@@ -67,6 +67,12 @@ void checkModel(GalvoModelType type, const std::filesystem::path& dir, Bounds bo
   EXPECT_LE(a.worst_offset_mm, bounds.offset_mm);
   EXPECT_LE(b.worst_angle_deg, bounds.angle_deg);
   EXPECT_LE(b.worst_offset_mm, bounds.offset_mm);
+  if (type == GalvoModelType::Mirror) {
+    // The rig's mirror surface is 2 mm off its axis: the mirror model must explain held-out
+    // voltages better than the paper's common-axis model.
+    EXPECT_LT(r.calibration.holdout_rms_mm, r.other.holdout_rms_mm);
+    EXPECT_NEAR(r.calibration.model.mirror_offset_mm, rig.galvo.mirror_offset_mm, 1.0);
+  }
   // The file has the section the scan will read.
   EXPECT_TRUE(readCalibration(o.out).galvo.has_value());
 }
