@@ -52,11 +52,13 @@ void printHuman(const ops::DemoResult& r, const sim::Rig& rig) {
   }
   if (r.scan) {
     const auto& s = *r.scan;
-    std::printf("\nScan of the rig's objects: %d frames, %zu of %zu cloud cells valid, %.0f frames/s\n",
-                s.frames, s.valid_points, s.points, s.frames_per_second);
-    std::printf("  table (flat plate across the field, %zu points): RMS to true plane %.4f mm, "
-                "point error %.4f mm RMS, flatness %.4f mm\n",
-                s.table.points, s.table.rms_to_plane_mm, s.table.point_rms_mm, s.table.flatness_mm);
+    std::printf(
+        "\nScan of the rig's objects: %d frames, %zu of %zu cloud cells valid, %.0f frames/s\n",
+        s.frames, s.valid_points, s.points, s.frames_per_second);
+    std::printf(
+        "  table (flat plate across the field, %zu points): RMS to true plane %.4f mm, "
+        "point error %.4f mm RMS, flatness %.4f mm\n",
+        s.table.points, s.table.rms_to_plane_mm, s.table.point_rms_mm, s.table.flatness_mm);
     std::printf("  cloud: %s\n", s.cloud_file.c_str());
   }
 }
@@ -87,23 +89,24 @@ int runDemo(Args& args) {
     return 0;
   }
   const auto& a = r.camera;
-  nlohmann::json j({{"rig", o.rig.name},
-             {"seed", o.seed},
-             {"session", r.session_dir.string()},
-             {"calibration", r.calibration_file.string()},
-             {"camera",
-              {{"true", cameraJson(a.truth)},
-               {"estimated", cameraJson(a.estimated)},
-               {"rms_px", a.rms_px},
-               {"loo_rms_px", a.loo_rms_px},
-               {"views_used", a.views_used},
-               {"errors",
-                {{"fx_pct", a.fx_error_pct},
-                 {"fy_pct", a.fy_error_pct},
-                 {"cx_px", a.cx_error_px},
-                 {"cy_px", a.cy_error_px},
-                 {"max_model_difference_px", a.max_model_difference_px}}}}},
-             {"seconds", {{"simulate", r.simulate_seconds}, {"calibrate", r.calibrate_seconds}}}});
+  nlohmann::json j(
+      {{"rig", o.rig.name},
+       {"seed", o.seed},
+       {"session", r.session_dir.string()},
+       {"calibration", r.calibration_file.string()},
+       {"camera",
+        {{"true", cameraJson(a.truth)},
+         {"estimated", cameraJson(a.estimated)},
+         {"rms_px", a.rms_px},
+         {"loo_rms_px", a.loo_rms_px},
+         {"views_used", a.views_used},
+         {"errors",
+          {{"fx_pct", a.fx_error_pct},
+           {"fy_pct", a.fy_error_pct},
+           {"cx_px", a.cx_error_px},
+           {"cy_px", a.cy_error_px},
+           {"max_model_difference_px", a.max_model_difference_px}}}}},
+       {"seconds", {{"simulate", r.simulate_seconds}, {"calibrate", r.calibrate_seconds}}}});
   auto nanToNull = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
   if (r.galvo) {
     const auto& g = *r.galvo;

@@ -36,7 +36,8 @@ LaserCaptureIndex readLaserCaptureIndex(const fs::path& file) {
                                  ": written by a newer Stria (this one reads 1)");
   idx.exposure = m.has("exposure") ? m.getReal("exposure") : 1.0;
   idx.laser_off = m.getString("laser_off", "");
-  idx.laser_off_exposure = m.has("laser_off_exposure") ? m.getReal("laser_off_exposure") : idx.exposure;
+  idx.laser_off_exposure =
+      m.has("laser_off_exposure") ? m.getReal("laser_off_exposure") : idx.exposure;
   if (!(idx.exposure > 0) || !(idx.laser_off_exposure > 0))
     m.fail("exposure", "exposures must be positive");
   idx.voltages = m.has("voltages") ? m.getReals("voltages") : std::vector<double>{};

@@ -16,11 +16,11 @@ inline constexpr const char* kScanIndexFile = "scan.yaml";
 
 struct LaserCaptureIndex {
   int format_version = 1;
-  double exposure = 1.0;           // relative exposure the images were taken with
-  std::string laser_off;           // laser-off image file name (galvo poses), may be empty
+  double exposure = 1.0;            // relative exposure the images were taken with
+  std::string laser_off;            // laser-off image file name (galvo poses), may be empty
   double laser_off_exposure = 1.0;  // relative exposure of the laser-off image
-  std::vector<double> voltages;    // V, one per laser-on image
-  std::vector<std::string> files;  // file names relative to the index's folder
+  std::vector<double> voltages;     // V, one per laser-on image
+  std::vector<std::string> files;   // file names relative to the index's folder
 };
 
 void writeLaserCaptureIndex(const std::filesystem::path& file, const LaserCaptureIndex& index);

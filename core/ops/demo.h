@@ -20,7 +20,7 @@ struct DemoOptions {
   bool cross_validate = true;  // leave-one-out RMS (20 extra solves)
   int galvo_poses = 4;         // 0 skips the galvo and scan steps
   int galvo_voltages = 11;
-  int scan_steps = 400;        // 0 skips the scan
+  int scan_steps = 400;  // 0 skips the scan
   GalvoModelType galvo_model = GalvoModelType::Paper;
   std::filesystem::path work_dir;  // session and calibration go here; must be empty or absent
   void check() const;

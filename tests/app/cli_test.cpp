@@ -137,7 +137,8 @@ TEST(Cli, SimulateRejectsBadRigFile) {
 
 TEST(Cli, DemoJson) {
   test::TempDir tmp;
-  const auto r = runStria("demo --views 8 --json --work '" + (tmp / "w").string() + "'");
+  const auto r =
+      runStria("demo --views 8 --scan-steps 30 --json --work '" + (tmp / "w").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* side : {"true", "estimated"})
@@ -147,6 +148,11 @@ TEST(Cli, DemoJson) {
   EXPECT_NEAR(j["camera"]["estimated"]["fx"].get<double>(), j["camera"]["true"]["fx"].get<double>(),
               0.01 * j["camera"]["true"]["fx"].get<double>());
   EXPECT_TRUE(std::filesystem::exists(tmp / "w" / "session" / "ground_truth.yaml"));
+  for (const char* key : {"rms_mm", "holdout_rms_mm", "calibrated_voltages", "between_voltages"})
+    EXPECT_TRUE(j["galvo"].contains(key)) << key;
+  for (const char* key : {"frames", "valid_points", "plate"})
+    EXPECT_TRUE(j["scan"].contains(key)) << key;
+  EXPECT_EQ(j["scan"]["frames"], 30);
 }
 
 }  // namespace

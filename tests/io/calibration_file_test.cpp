@@ -150,10 +150,44 @@ TEST(CalibrationFile, UtcNowFormat) {
 
 TEST(CalibrationFile, IgnoresUnknownTopLevelSections) {
   TempDir dir("io");
-  writeText(dir / "rig.yml", sampleText(dir) + "galvo:\n   mirror_distance: 12.5\nnote: x\n");
+  // A section a later Stria may add ("galvo" became a real section, so use another name).
+  writeText(dir / "rig.yml", sampleText(dir) + "conveyor:\n   speed: 12.5\nnote: x\n");
   const RigCalibration back = readCalibration(dir / "rig.yml");
   ASSERT_TRUE(back.camera);
   expectSame(*back.camera, sampleCamera());
+}
+
+TEST(CalibrationFile, GalvoSectionRoundTripsAndBadOneNamesTheKey) {
+  TempDir dir("io");
+  RigCalibration rig;
+  rig.camera = sampleCamera();
+  GalvoSection g;
+  g.model.type = GalvoModelType::Mirror;
+  g.model.T_cam_galvo.translation() << 250, 1, -2;
+  g.model.u0 = -0.3;
+  g.model.phi_coeffs = {0, 0.0523};
+  g.model.mirror_offset_mm = 2.1;
+  g.voltages = {-1, 0, 1};
+  g.plane_rms_mm = {0.01, 0.02, 0.03};
+  g.phi_residuals_rad = {1e-5, -2e-5, 3e-5};
+  g.rms_mm = 0.02;
+  g.holdout_rms_mm = 0.021;
+  g.other_model = "paper";
+  g.other_rms_mm = 0.03;
+  g.other_holdout_rms_mm = std::nan("");  // absent when nothing could be held out
+  rig.galvo = g;
+  writeCalibration(dir / "rig.yml", rig);
+  const RigCalibration back = readCalibration(dir / "rig.yml");
+  ASSERT_TRUE(back.galvo);
+  EXPECT_EQ(back.galvo->model.type, GalvoModelType::Mirror);
+  EXPECT_EQ(back.galvo->model.T_cam_galvo.translation(), g.model.T_cam_galvo.translation());
+  EXPECT_EQ(back.galvo->model.phi_coeffs, g.model.phi_coeffs);
+  EXPECT_EQ(back.galvo->model.mirror_offset_mm, 2.1);
+  EXPECT_EQ(back.galvo->plane_rms_mm, g.plane_rms_mm);
+  EXPECT_TRUE(std::isnan(back.galvo->other_holdout_rms_mm));
+  writeText(dir / "bad.yml", sampleText(dir) + "galvo:\n   model: banana\n");
+  const std::string msg = errorOf([&] { readCalibration(dir / "bad.yml"); });
+  EXPECT_TRUE(contains(msg, "galvo.model")) << msg;
 }
 
 TEST(CalibrationFile, OptionalCameraStringsMayBeAbsent) {

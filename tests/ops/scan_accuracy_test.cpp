@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "core/ops/accuracy.h"
 #include "core/io/session.h"
+#include "core/ops/accuracy.h"
 #include "core/ops/calibrate_camera.h"
 #include "core/ops/calibrate_galvo.h"
 #include "core/ops/scan.h"
@@ -51,9 +51,10 @@ TEST(ScanAccuracy, FlatPlateAcrossTheField) {
   const SurfaceErrors e = planeScanErrors(r.cloud, tablePlaneInCamera(rig), 5.0);
   ASSERT_GT(e.points, r.cloud.size() / 2) << "most of the plate is seen";
   const double rms_plane = e.rms_to_plane_mm, rms_point = e.point_rms_mm, flatness = e.flatness_mm;
-  std::printf("plate: %zu points, RMS to true plane %.4f mm, point error %.4f mm RMS, "
-              "flatness (own fit) %.4f mm\n",
-              e.points, rms_plane, rms_point, flatness);
+  std::printf(
+      "plate: %zu points, RMS to true plane %.4f mm, point error %.4f mm RMS, "
+      "flatness (own fit) %.4f mm\n",
+      e.points, rms_plane, rms_point, flatness);
   // Issue 3 asks for <= 0.05 mm to the true plane and <= 0.1 mm point error: NOT MET YET (the
   // laser-plane error inherited from the camera intrinsics, see galvo_accuracy_test). These are
   // the bounds achieved today, so a regression shows.

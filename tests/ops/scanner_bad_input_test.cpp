@@ -59,7 +59,8 @@ TEST_F(ScannerBadInput, GalvoNeedsACameraSection) {
   o.calib = dir() / "empty.yaml";
   o.session = dir() / "session";
   o.out = dir() / "out.yaml";
-  EXPECT_NE(errorOf([&] { calibrateGalvoFromSession(o); }).find("no camera section"), std::string::npos);
+  EXPECT_NE(errorOf([&] { calibrateGalvoFromSession(o); }).find("no camera section"),
+            std::string::npos);
 }
 
 TEST_F(ScannerBadInput, GalvoReportsStripesOffTheBoardAndSkipsThinVoltages) {
@@ -108,7 +109,8 @@ TEST_F(ScannerBadInput, GalvoWithoutCapturesOrWithOnePose) {
   const std::string e = errorOf([&] { calibrateGalvoFromSession(o); });
   EXPECT_NE(e.find("at least 2 board poses"), std::string::npos) << e;
   fs::remove_all(one / "galvo");
-  EXPECT_NE(errorOf([&] { calibrateGalvoFromSession(o); }).find("no galvo captures"), std::string::npos);
+  EXPECT_NE(errorOf([&] { calibrateGalvoFromSession(o); }).find("no galvo captures"),
+            std::string::npos);
 }
 
 TEST_F(ScannerBadInput, ScanNeedsAGalvoSectionAndAValidOutput) {
