@@ -18,4 +18,10 @@ inline void reportProgress(const Progress& progress, double fraction, std::strin
   if (progress && !progress(fraction, what)) throw Cancelled();
 }
 
+// `progress` seen by a sub-step that covers [from, to] of the whole.
+inline Progress scaledProgress(const Progress& progress, double from, double to) {
+  if (!progress) return {};
+  return [=](double f, std::string_view what) { return progress(from + (to - from) * f, what); };
+}
+
 }  // namespace stria

@@ -36,14 +36,7 @@ GalvoSection readGalvoSection(const YamlMap& m) {
   } catch (const std::invalid_argument& e) {
     m.fail("model", e.what());
   }
-  const auto t = m.getReals("T_cam_galvo", 16);
-  std::array<double, 16> a;
-  std::copy(t.begin(), t.end(), a.begin());
-  try {
-    s.model.T_cam_galvo = fromRowMajor(a);
-  } catch (const std::invalid_argument& e) {
-    m.fail("T_cam_galvo", e.what());
-  }
+  s.model.T_cam_galvo = getRowMajorPose(m, "T_cam_galvo");
   s.model.u0 = m.getReal("u0");
   s.model.phi_coeffs = m.getReals("phi_coeffs");
   s.model.mirror_offset_mm = m.has("mirror_offset_mm") ? m.getReal("mirror_offset_mm") : 0.0;

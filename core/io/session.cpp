@@ -78,14 +78,7 @@ RobotPoseRecord readRobotPose(const fs::path& file) {
     m.fail("convention", e.what());
   }
   if (m.has("T_base_flange")) {
-    const auto v = m.getReals("T_base_flange", 16);
-    std::array<double, 16> a;
-    std::copy(v.begin(), v.end(), a.begin());
-    try {
-      r.T_base_flange = fromRowMajor(a);
-    } catch (const std::invalid_argument& e) {
-      m.fail("T_base_flange", e.what());
-    }
+    r.T_base_flange = getRowMajorPose(m, "T_base_flange");
   } else {
     const auto t = m.getReals("xyz_mm", 3);
     auto values = m.getReals("rotation", static_cast<size_t>(valueCount(conv)));

@@ -1,3 +1,4 @@
+#include <array>
 #include "core/io/yaml_util.h"
 
 #include <charconv>
@@ -172,6 +173,17 @@ cv::Mat YamlMap::getMatrix(std::string_view key, int rows, int cols) const {
         fail(key,
              "has a non-finite entry at (" + std::to_string(r) + ", " + std::to_string(c) + ")");
   return m64;
+}
+
+Pose getRowMajorPose(const YamlMap& map, std::string_view key) {
+  const auto v = map.getReals(key, 16);
+  std::array<double, 16> a;
+  std::copy(v.begin(), v.end(), a.begin());
+  try {
+    return fromRowMajor(a);
+  } catch (const std::invalid_argument& e) {
+    map.fail(key, e.what());
+  }
 }
 
 }  // namespace stria

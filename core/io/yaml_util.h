@@ -3,6 +3,8 @@
 // Every error is a std::runtime_error that names the file and the key, e.g.
 //   'rig.yml': key 'camera.fx' must be a finite number, got .nan
 #include <filesystem>
+
+#include "core/geometry/transform.h"
 #include <opencv2/core.hpp>
 #include <string>
 #include <string_view>
@@ -45,6 +47,10 @@ class YamlMap {
   std::filesystem::path file_;
   std::string where_;
 };
+
+// A pose stored as 16 numbers, row-major 4x4 (mm); the error names the key when it is not a
+// rigid transform.
+Pose getRowMajorPose(const YamlMap& map, std::string_view key);
 
 // Short description of a node's value for messages: 12, 3.5, .nan, "text", a sequence, a map.
 std::string describeYamlNode(const cv::FileNode& node);

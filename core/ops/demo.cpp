@@ -38,10 +38,6 @@ double modelDifference(const CameraModel& truth, const CameraModel& est) {
   return worst;
 }
 
-Progress scaled(const Progress& p, double from, double to) {
-  if (!p) return {};
-  return [=](double f, std::string_view what) { return p(from + (to - from) * f, what); };
-}
 
 }  // namespace
 
@@ -60,7 +56,7 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   sim.galvo_poses = o.galvo_poses;
   sim.galvo_voltages = o.galvo_voltages;
   sim.scan_steps = o.galvo_poses > 0 ? o.scan_steps : 0;
-  simulate(sim, scaled(progress, 0.0, 0.5));
+  simulate(sim, scaledProgress(progress, 0.0, 0.5));
   r.simulate_seconds = seconds(t0);
 
   // Calibrate from what is on disk only: the images and the session's board description.
@@ -72,7 +68,7 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
     cal.images.push_back(v.image);
   cal.cross_validate = o.cross_validate;
   cal.out = r.calibration_file;
-  const CalibrateCameraResult cr = calibrateCameraFromImages(cal, scaled(progress, 0.5, 0.75));
+  const CalibrateCameraResult cr = calibrateCameraFromImages(cal, scaledProgress(progress, 0.5, 0.75));
   r.calibrate_seconds = seconds(t0);
 
   // The accuracy report: compare with the truth the rig rendered.
@@ -95,7 +91,7 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   gal.calib = gal.out = r.calibration_file;
   gal.session = r.session_dir;
   gal.model = o.galvo_model;
-  const CalibrateGalvoResult gr = calibrateGalvoFromSession(gal, scaled(progress, 0.75, 0.9));
+  const CalibrateGalvoResult gr = calibrateGalvoFromSession(gal, scaledProgress(progress, 0.75, 0.9));
   GalvoAccuracy g;
   g.seconds = seconds(t0);
   g.model = toString(gr.calibration.model.type);
@@ -118,7 +114,7 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   sc.calib = r.calibration_file;
   sc.session = r.session_dir;
   sc.out = o.work_dir / "scan.ply";
-  const ScanResult sr = scanSession(sc, scaled(progress, 0.9, 1.0));
+  const ScanResult sr = scanSession(sc, scaledProgress(progress, 0.9, 1.0));
   ScanAccuracy s;
   s.frames = sr.frames;
   s.points = sr.cloud.size();

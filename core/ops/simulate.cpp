@@ -34,13 +34,6 @@ void SimulateOptions::check() const {
                                 "' already holds a session; choose an empty folder");
 }
 
-namespace {
-Progress scaled(const Progress& p, double from, double to) {
-  if (!p) return {};
-  return [=](double f, std::string_view what) { return p(from + (to - from) * f, what); };
-}
-}  // namespace
-
 SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
   o.check();
   const auto start = std::chrono::steady_clock::now();
@@ -78,14 +71,14 @@ SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
                w_scan = o.scan_steps * 0.08, total = w_cam + w_galvo + w_scan + 1e-9;
   SimulateResult r;
   if (o.camera_views > 0) {
-    sim::captureCameraViews(ctx, o.camera_views, scaled(progress, 0, w_cam / total));
+    sim::captureCameraViews(ctx, o.camera_views, scaledProgress(progress, 0, w_cam / total));
     r.camera_views = o.camera_views;
   }
   if (o.galvo_poses > 0) {
     sim::GalvoCapturePlan plan;
     plan.poses = o.galvo_poses;
     plan.voltages = o.galvo_voltages;
-    sim::captureGalvoSet(ctx, plan, scaled(progress, w_cam / total, (w_cam + w_galvo) / total));
+    sim::captureGalvoSet(ctx, plan, scaledProgress(progress, w_cam / total, (w_cam + w_galvo) / total));
     r.galvo_images = o.galvo_poses * (o.galvo_voltages + 1);
   }
   if (o.scan_steps > 0) {
@@ -93,7 +86,7 @@ SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
     plan.from_volts = rig.galvo.voltage_min;
     plan.to_volts = rig.galvo.voltage_max;
     plan.steps = o.scan_steps;
-    sim::captureScan(ctx, plan, scaled(progress, (w_cam + w_galvo) / total, 1.0));
+    sim::captureScan(ctx, plan, scaledProgress(progress, (w_cam + w_galvo) / total, 1.0));
     r.scan_frames = o.scan_steps;
   }
   sim::writeGroundTruth(o.out_dir / session_files::kGroundTruth, truth);

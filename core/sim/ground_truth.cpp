@@ -13,17 +13,6 @@ std::vector<double> flat(const Pose& T) {
   return {m.begin(), m.end()};
 }
 
-Pose readPose(const YamlMap& m, const std::string& key) {
-  const auto v = m.getReals(key, 16);
-  std::array<double, 16> a;
-  std::copy(v.begin(), v.end(), a.begin());
-  try {
-    return fromRowMajor(a);
-  } catch (const std::invalid_argument& e) {
-    m.fail(key, e.what());
-  }
-}
-
 }  // namespace
 
 void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& t) {
@@ -94,22 +83,22 @@ GroundTruth readGroundTruth(const std::filesystem::path& file) {
   t.camera.cy = c.getReal("cy");
   const auto d = c.getReals("dist", 5);
   t.camera.dist = {d[0], d[1], d[2], d[3], d[4]};
-  t.T_base_cam = readPose(m, "T_base_cam");
-  t.T_flange_board = readPose(m, "T_flange_board");
-  t.T_flange_tool = readPose(m, "T_flange_tool");
-  if (m.has("T_cam_galvo")) t.T_cam_galvo = readPose(m, "T_cam_galvo");
+  t.T_base_cam = getRowMajorPose(m, "T_base_cam");
+  t.T_flange_board = getRowMajorPose(m, "T_flange_board");
+  t.T_flange_tool = getRowMajorPose(m, "T_flange_tool");
+  if (m.has("T_cam_galvo")) t.T_cam_galvo = getRowMajorPose(m, "T_cam_galvo");
   int i = 0;
   for (const auto& node : m.raw("camera_views")) {
     const YamlMap v(node, file, "camera_views[" + std::to_string(i++) + "]");
     t.camera_views.push_back(
-        {v.getString("name"), readPose(v, "T_cam_board"), readPose(v, "T_base_flange")});
+        {v.getString("name"), getRowMajorPose(v, "T_cam_board"), getRowMajorPose(v, "T_base_flange")});
   }
   i = 0;
   for (const auto& node : m.raw("galvo_poses")) {
     const YamlMap v(node, file, "galvo_poses[" + std::to_string(i++) + "]");
     GroundTruthGalvoPose g;
     g.name = v.getString("name");
-    g.T_cam_board = readPose(v, "T_cam_board");
+    g.T_cam_board = getRowMajorPose(v, "T_cam_board");
     if (v.has("voltages")) g.voltages = v.getReals("voltages");
     if (v.has("mirror_angles_rad")) g.mirror_angles_rad = v.getReals("mirror_angles_rad");
     t.galvo_poses.push_back(std::move(g));

@@ -18,6 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The message of whatever `f` throws (these operations throw invalid_argument for bad options
+// and runtime_error for bad data); "(no error)" when it does not throw.
 std::string errorOf(const std::function<void()>& f) {
   try {
     f();
@@ -74,8 +76,11 @@ TEST_F(ScannerBadInput, GalvoReportsStripesOffTheBoardAndSkipsThinVoltages) {
   int skipped = 0;
   for (const auto& im : r.images) skipped += im.skipped.empty() ? 0 : 1;
   EXPECT_GT(skipped, 0);
-  for (const auto& im : r.images)
-    if (!im.skipped.empty()) EXPECT_NE(im.skipped.find("not on the board"), std::string::npos);
+  for (const auto& im : r.images) {
+    if (!im.skipped.empty()) {
+      EXPECT_NE(im.skipped.find("not on the board"), std::string::npos);
+    }
+  }
   EXPECT_GE(r.calibration.planes.size(), 3u);
   EXPECT_TRUE(readCalibration(o.out).galvo.has_value());
 }
@@ -124,8 +129,14 @@ TEST_F(ScannerBadInput, ScanNeedsAGalvoSectionAndAValidOutput) {
   o.out = dir() / "c.ply";
   o.frame = "base";
   o.calib = dir() / "galvo.yaml";
-  if (fs::exists(o.calib))
-    EXPECT_NE(errorOf([&] { scanSession(o); }).find("hand-eye"), std::string::npos);
+  {
+    CalibrateGalvoOptions g;  // ctest runs each test in its own process: make the file here
+    g.calib = dir() / "camera_only.yaml";
+    g.session = dir() / "session";
+    g.out = o.calib;
+    calibrateGalvoFromSession(g);
+  }
+  EXPECT_NE(errorOf([&] { scanSession(o); }).find("hand-eye"), std::string::npos);
 }
 
 TEST(StripeBadInput, NoStripeGivesNoPoints) {
