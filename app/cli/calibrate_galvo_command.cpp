@@ -22,10 +22,14 @@ int runCalibrateGalvo(Args& args) {
   o.session = args.required("--session");
   o.out = args.required("--out");
   if (auto m = args.value("--model")) {
-    try {
-      o.model = galvoModelTypeFromString(*m);
-    } catch (const std::invalid_argument&) {
-      throw UsageError("calibrate galvo: --model must be paper or mirror");
+    if (*m == "auto") {
+      o.choose_better_model = true;
+    } else {
+      try {
+        o.model = galvoModelTypeFromString(*m);
+      } catch (const std::invalid_argument&) {
+        throw UsageError("calibrate galvo: --model must be paper, mirror or auto");
+      }
     }
   }
   o.quadratic_phi = args.flag("--quadratic");
@@ -38,10 +42,11 @@ int runCalibrateGalvo(Args& args) {
   const GalvoCalibration& c = r.calibration;
   const Eigen::Vector3d axis = c.model.T_cam_galvo.linear().col(0);
   const Eigen::Vector3d origin = c.model.T_cam_galvo.translation();
-  const bool mirror_better =
-      std::isfinite(c.holdout_rms_mm) && std::isfinite(r.other.holdout_rms_mm)
-          ? (o.model == GalvoModelType::Mirror) == (c.holdout_rms_mm <= r.other.holdout_rms_mm)
-          : (o.model == GalvoModelType::Mirror) == (c.rms_mm <= r.other.rms_mm);
+  // Held-out voltages decide; the fit RMS only when nothing could be held out.
+  const bool held_out = std::isfinite(c.holdout_rms_mm) && std::isfinite(r.other.holdout_rms_mm);
+  const bool chosen_better =
+      held_out ? c.holdout_rms_mm <= r.other.holdout_rms_mm : c.rms_mm <= r.other.rms_mm;
+  const bool mirror_better = (c.model.type == GalvoModelType::Mirror) == chosen_better;
   const char* better = mirror_better ? "mirror" : "paper";
   if (json) {
     nlohmann::json j;

@@ -17,7 +17,8 @@ const std::vector<Command>& commands() {
        "  --views N         camera-calibration views (default 20)\n"
        "  --galvo-poses N   galvo board poses (default 4; 0 skips galvo and scan)\n"
        "  --scan-steps N    scan frames (default 400; 0 skips the scan)\n"
-       "  --galvo-model M   paper (default) or mirror\n"
+       "  --galvo-model M   paper, mirror or auto (default: the one that explains held-out\n"
+       "                    voltages better)\n"
        "  --work DIR        where the session, calibration and cloud go (empty or new; default\n"
        "                    a new folder under the temp dir, printed and kept)\n"
        "  --json            one JSON object on stdout: rig, seed, session, calibration,\n"
@@ -73,7 +74,7 @@ const std::vector<Command>& commands() {
        runCalibrateCamera},
       {"calibrate galvo", "calibrate the galvo's laser planes from a session's galvo captures",
        "usage: stria calibrate galvo --calib CALIB.yaml --session DIR --out CALIB.yaml\n"
-       "                             [--model paper|mirror] [--quadratic] [--inlier-mm X]\n"
+       "                             [--model paper|mirror|auto] [--quadratic] [--inlier-mm X]\n"
        "                             [--min-peak DN] [--model-jitter] [--json]\n"
        "\n"
        "For every board pose in DIR/galvo/: the board pose from the laser-off image, stripe\n"
@@ -86,7 +87,8 @@ const std::vector<Command>& commands() {
        "  --session DIR    session folder (docs/session-layout.md)\n"
        "  --out FILE       calibration file to write (may be the same as --calib)\n"
        "  --model M        paper: all planes through one axis (default); mirror: the fan\n"
-       "                   reflected by a mirror whose surface is offset from its axis\n"
+       "                   reflected by a mirror whose surface is offset from its axis; auto:\n"
+       "                   whichever explains held-out voltages better\n"
        "  --quadratic      phi(U) quadratic instead of linear\n"
        "  --inlier-mm X    RANSAC inlier threshold of the plane fits (default 0.5)\n"
        "  --min-peak DN    stripe peak above background (default 30)\n"

@@ -72,11 +72,12 @@ int runDemo(Args& args) {
   o.camera_views = static_cast<int>(args.integer("--views", 20));
   o.galvo_poses = static_cast<int>(args.integer("--galvo-poses", 4));
   o.scan_steps = static_cast<int>(args.integer("--scan-steps", 400));
-  if (auto m = args.value("--galvo-model")) {
+  if (auto m = args.value("--galvo-model"); m && *m != "auto") {
+    o.galvo_choose_better = false;
     try {
       o.galvo_model = galvoModelTypeFromString(*m);
     } catch (const std::invalid_argument&) {
-      throw UsageError("demo: --galvo-model must be paper or mirror");
+      throw UsageError("demo: --galvo-model must be paper, mirror or auto");
     }
   }
   const auto work = args.value("--work");

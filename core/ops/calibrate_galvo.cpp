@@ -176,6 +176,13 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
   r.calibration = solve(observations, o, o.model);
   reportProgress(progress, 0.9, "fitting the other model for comparison");
   r.other = solve(observations, o, other_type);
+  if (o.choose_better_model) {
+    auto score = [](const GalvoCalibration& c) {
+      return std::isfinite(c.holdout_rms_mm) ? c.holdout_rms_mm : c.rms_mm;
+    };
+    if (score(r.other) < score(r.calibration)) std::swap(r.calibration, r.other);
+  }
+  const GalvoModelType saved_other = r.other.model.type;
 
   GalvoSection section;
   section.model = r.calibration.model;
@@ -184,7 +191,7 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
   section.phi_residuals_rad = r.calibration.phi_residuals_rad;
   section.rms_mm = r.calibration.rms_mm;
   section.holdout_rms_mm = r.calibration.holdout_rms_mm;
-  section.other_model = toString(other_type);
+  section.other_model = toString(saved_other);
   section.other_rms_mm = r.other.rms_mm;
   section.other_holdout_rms_mm = r.other.holdout_rms_mm;
   section.solved_at = utcNowIso8601();

@@ -19,6 +19,9 @@ struct CalibrateGalvoOptions {
   std::filesystem::path session;  // session folder with galvo/pose_NNN/
   std::filesystem::path out;      // calibration file to write (may equal calib)
   GalvoModelType model = GalvoModelType::Paper;
+  // Keep whichever model explains held-out voltages better (`model` is then only the first
+  // one fitted). `stria calibrate galvo --model auto`.
+  bool choose_better_model = false;
   bool quadratic_phi = false;
   double inlier_threshold_mm = 0.5;
   // Model each voltage's own random angle (galvo non-repeatability) in the refinement. Off by

@@ -38,7 +38,6 @@ double modelDifference(const CameraModel& truth, const CameraModel& est) {
   return worst;
 }
 
-
 }  // namespace
 
 DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
@@ -68,7 +67,8 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
     cal.images.push_back(v.image);
   cal.cross_validate = o.cross_validate;
   cal.out = r.calibration_file;
-  const CalibrateCameraResult cr = calibrateCameraFromImages(cal, scaledProgress(progress, 0.5, 0.75));
+  const CalibrateCameraResult cr =
+      calibrateCameraFromImages(cal, scaledProgress(progress, 0.5, 0.75));
   r.calibrate_seconds = seconds(t0);
 
   // The accuracy report: compare with the truth the rig rendered.
@@ -91,7 +91,9 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   gal.calib = gal.out = r.calibration_file;
   gal.session = r.session_dir;
   gal.model = o.galvo_model;
-  const CalibrateGalvoResult gr = calibrateGalvoFromSession(gal, scaledProgress(progress, 0.75, 0.9));
+  gal.choose_better_model = o.galvo_choose_better;
+  const CalibrateGalvoResult gr =
+      calibrateGalvoFromSession(gal, scaledProgress(progress, 0.75, 0.9));
   GalvoAccuracy g;
   g.seconds = seconds(t0);
   g.model = toString(gr.calibration.model.type);

@@ -22,7 +22,8 @@ struct DemoOptions {
   int galvo_voltages = 11;
   int scan_steps = 400;  // 0 skips the scan
   GalvoModelType galvo_model = GalvoModelType::Paper;
-  std::filesystem::path work_dir;  // session and calibration go here; must be empty or absent
+  bool galvo_choose_better = true;  // keep the model with the lower held-out RMS
+  std::filesystem::path work_dir;   // session and calibration go here; must be empty or absent
   void check() const;
 };
 

@@ -78,7 +78,8 @@ SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
     sim::GalvoCapturePlan plan;
     plan.poses = o.galvo_poses;
     plan.voltages = o.galvo_voltages;
-    sim::captureGalvoSet(ctx, plan, scaledProgress(progress, w_cam / total, (w_cam + w_galvo) / total));
+    sim::captureGalvoSet(ctx, plan,
+                         scaledProgress(progress, w_cam / total, (w_cam + w_galvo) / total));
     r.galvo_images = o.galvo_poses * (o.galvo_voltages + 1);
   }
   if (o.scan_steps > 0) {
