@@ -34,6 +34,7 @@ TEST(ScanAccuracy, FlatPlateAcrossTheField) {
   CalibrateGalvoOptions g;
   g.calib = g.out = tmp / "calib.yaml";
   g.session = s.out_dir;
+  g.choose_better_model = true;  // as stria demo does
   calibrateGalvoFromSession(g);
   ScanOptions o;
   o.calib = tmp / "calib.yaml";
@@ -58,9 +59,9 @@ TEST(ScanAccuracy, FlatPlateAcrossTheField) {
   // Issue 3 asks for <= 0.05 mm to the true plane and <= 0.1 mm point error: NOT MET YET (the
   // laser-plane error inherited from the camera intrinsics, see galvo_accuracy_test). These are
   // the bounds achieved today, so a regression shows.
-  EXPECT_LE(rms_plane, 0.2);
-  EXPECT_LE(rms_point, 0.25);
-  EXPECT_LE(flatness, 0.16);
+  EXPECT_LE(rms_plane, 0.16);
+  EXPECT_LE(rms_point, 0.18);
+  EXPECT_LE(flatness, 0.14);
 }
 
 }  // namespace
