@@ -72,6 +72,20 @@ const std::vector<Command>& commands() {
        "  --json                one JSON object: rms_px, fx, fy, cx, cy, dist, std_*, views_used,\n"
        "                        views_rejected, per_view_rms_px, outliers, coverage, loo_rms_px\n",
        runCalibrateCamera},
+      {"export camera", "write the camera part of a calibration as OpenCV YAML or ROS camera_info",
+       "usage: stria export camera --calib CALIB.yaml --format opencv|ros --out FILE\n"
+       "                           [--camera-name NAME]\n"
+       "\n"
+       "  --format opencv   OpenCV sample style: camera_matrix, distortion_coefficients,\n"
+       "                    image_width, image_height, avg_reprojection_error\n"
+       "  --format ros      ROS camera_info YAML (plumb_bob); --camera-name sets camera_name\n",
+       runExportCamera},
+      {"import camera", "put a camera from OpenCV YAML or ROS camera_info into a calibration file",
+       "usage: stria import camera --from FILE --format opencv|ros --out CALIB.yaml\n"
+       "\n"
+       "Writes the camera section of CALIB.yaml (created if absent; its other sections are\n"
+       "kept).\n",
+       runImportCamera},
       {"calibrate galvo", "calibrate the galvo's laser planes from a session's galvo captures",
        "usage: stria calibrate galvo --calib CALIB.yaml --session DIR --out CALIB.yaml\n"
        "                             [--model paper|mirror|auto] [--quadratic] [--inlier-mm X]\n"

@@ -25,5 +25,7 @@ int runExtractStripe(Args& args);
 int runBenchStripe(Args& args);
 int runScan(Args& args);
 int runBenchScan(Args& args);
+int runExportCamera(Args& args);
+int runImportCamera(Args& args);
 
 }  // namespace stria::cli

@@ -126,6 +126,35 @@ TEST(Cli, CalibrateCameraJsonOnRealData) {
   EXPECT_NE(h.out.find("RMS reprojection error"), std::string::npos);
 }
 
+TEST(Cli, ExportAndImportCamera) {
+  const auto ref = test::sharedDataDir() / "opencv-left" / "left_intrinsics.yml";
+  STRIA_REQUIRE_DATA(ref);
+  test::TempDir tmp;
+  const std::string c = "'" + (tmp / "c.yaml").string() + "'";
+  auto r = runStria("import camera --from '" + ref.string() + "' --format opencv --out " + c);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = runStria("export camera --calib " + c + " --format ros --camera-name left --out '" +
+               (tmp / "ros.yaml").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = runStria("import camera --from '" + (tmp / "ros.yaml").string() + "' --format ros --out '" +
+               (tmp / "c2.yaml").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = runStria("export camera --calib '" + (tmp / "c2.yaml").string() +
+               "' --format opencv --out '" + (tmp / "cv.yml").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(tmp / "cv.yml");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  for (const char* key : {"camera_matrix", "distortion_coefficients", "image_width", "image_height",
+                          "avg_reprojection_error"})
+    EXPECT_NE(text.find(key), std::string::npos) << key;
+  EXPECT_NE(text.find("5.35915733961"), std::string::npos) << "fx survives both round trips";
+  r = runStria("export camera --calib " + c + " --format matlab --out x");
+  EXPECT_EQ(r.exit_code, 2);
+  r = runStria("import camera --from /nonexistent.yml --format ros --out " + c);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("/nonexistent.yml"), std::string::npos) << r.err;
+}
+
 TEST(Cli, SimulateRejectsBadRigFile) {
   test::TempDir tmp;
   { std::ofstream(tmp / "rig.yaml") << "%YAML:1.0\n---\nformat_version: 1\ncamera: {width: 640\n"; }
