@@ -1,5 +1,5 @@
-#include <array>
 #include "core/io/yaml_util.h"
+#include <array>
 
 #include <charconv>
 #include <cmath>

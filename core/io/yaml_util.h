@@ -4,11 +4,11 @@
 //   'rig.yml': key 'camera.fx' must be a finite number, got .nan
 #include <filesystem>
 
-#include "core/geometry/transform.h"
 #include <opencv2/core.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
+#include "core/geometry/transform.h"
 
 namespace stria {
 

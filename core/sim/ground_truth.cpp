@@ -90,8 +90,8 @@ GroundTruth readGroundTruth(const std::filesystem::path& file) {
   int i = 0;
   for (const auto& node : m.raw("camera_views")) {
     const YamlMap v(node, file, "camera_views[" + std::to_string(i++) + "]");
-    t.camera_views.push_back(
-        {v.getString("name"), getRowMajorPose(v, "T_cam_board"), getRowMajorPose(v, "T_base_flange")});
+    t.camera_views.push_back({v.getString("name"), getRowMajorPose(v, "T_cam_board"),
+                              getRowMajorPose(v, "T_base_flange")});
   }
   i = 0;
   for (const auto& node : m.raw("galvo_poses")) {
