@@ -8,9 +8,13 @@
 //      image_width, image_height, fx, fy, cx, cy, dist: [k1, k2, p1, p2, k3],
 //      camera_matrix, distortion_coefficients (opencv-matrix copies, must agree if present),
 //      std_fx, std_fy, std_cx, std_cy, std_dist: [5], rms_px, views_used, board, flags, solved_at
+//   galvo:                       # optional section (galvo_section.h)
+//      model (paper|mirror), T_cam_galvo (16, row-major), u0, phi_coeffs, mirror_offset_mm,
+//      mirror_angle_rad, voltages, plane_rms_mm, phi_residuals_rad, rms_mm, holdout_rms_mm,
+//      other_model, other_rms_mm, other_holdout_rms_mm, solved_at
 //
 // Sections are optional top-level maps; readers ignore top-level keys they do not know, so a
-// later section (galvo, handeye, tool) is one more std::optional member plus a read/write pair in
+// later section (handeye, tool) is one more std::optional member plus a read/write pair in
 // calibration_file.cpp. Changing the meaning of an existing key needs a format_version bump.
 #include "core/camera/camera_model.h"
 #include "core/io/galvo_section.h"
