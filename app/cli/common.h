@@ -15,6 +15,16 @@ sim::Rig rigOption(Args& args);
 // Progress lines on stderr when it is a terminal (and not in --json mode), nothing otherwise.
 Progress terminalProgress(bool quiet);
 nlohmann::json cameraJson(const CameraModel& model);
+// Runs `options.check()`; a bad option value is bad usage (exit code 2), not a failure.
+template <class Options>
+void checkUsage(const Options& options) {
+  try {
+    options.check();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
 // Prints `j` on stdout, pretty, followed by a newline.
 void printJson(const nlohmann::json& j);
 

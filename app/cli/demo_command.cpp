@@ -83,7 +83,9 @@ int runDemo(Args& args) {
   const auto work = args.value("--work");
   const bool json = args.flag("--json");
   args.finish();
-  o.work_dir = work ? std::filesystem::path(*work) : makeWorkDir();
+  o.work_dir = work ? std::filesystem::path(*work) : std::filesystem::path("(temporary)");
+  checkUsage(o);
+  if (!work) o.work_dir = makeWorkDir();
   const auto r = ops::runDemo(o, terminalProgress(json));
   if (!json) {
     printHuman(r, o.rig);

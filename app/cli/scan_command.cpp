@@ -19,7 +19,7 @@ int runScan(Args& args) {
   o.stripe = stripeOptions(args);
   const bool json = args.flag("--json");
   args.finish();
-  if (o.frame != "cam" && o.frame != "base") throw UsageError("scan: --frame must be cam or base");
+  checkUsage(o);
   const auto r = ops::scanSession(o, terminalProgress(json));
   const size_t valid = r.cloud.validCount();
   if (json) {

@@ -18,6 +18,7 @@ int runSimulate(Args& args) {
   o.noise = !args.flag("--no-noise");
   const bool json = args.flag("--json");
   args.finish();
+  checkUsage(o);
   const auto r = ops::simulate(o, terminalProgress(json));
   if (json) {
     printJson({{"session", r.session_dir.string()},

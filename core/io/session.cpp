@@ -49,6 +49,16 @@ SessionInfo readSessionInfo(const fs::path& dir) {
   return s;
 }
 
+BoardSpec sessionBoard(const fs::path& dir) {
+  const SessionInfo info = readSessionInfo(dir);
+  try {
+    return BoardSpec::parse(info.board);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("'" + (dir / session_files::kInfo).string() +
+                             "': key 'board': " + e.what());
+  }
+}
+
 void writeRobotPose(const fs::path& file, const RobotPoseRecord& pose) {
   const RotationConvention conv = parseRotationConvention(pose.convention);
   std::vector<double> values = valuesFromRotation(conv, pose.T_base_flange.linear());

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/camera/board.h"
 #include "core/geometry/transform.h"
 
 namespace stria {
@@ -34,6 +35,8 @@ struct SessionInfo {
 };
 
 void writeSessionInfo(const std::filesystem::path& dir, const SessionInfo& info);
+// The session's board, parsed; the error names session.yaml and the key.
+BoardSpec sessionBoard(const std::filesystem::path& dir);
 SessionInfo readSessionInfo(const std::filesystem::path& dir);
 
 // A robot flange pose as the controller reported it. `T_base_flange` is authoritative; `values`

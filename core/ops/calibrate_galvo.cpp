@@ -69,8 +69,7 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
     throw std::runtime_error("calibrate galvo: '" + o.calib.string() +
                              "' has no camera section; run `stria calibrate camera` first");
   const CameraModel& camera = calib.camera->model;
-  const SessionInfo info = readSessionInfo(o.session);
-  const BoardSpec board = BoardSpec::parse(info.board);
+  const BoardSpec board = sessionBoard(o.session);
   const auto poses = listIndexedFolders(o.session / kGalvoDir, kGalvoIndexFile);
   if (poses.empty())
     throw std::runtime_error("calibrate galvo: no galvo captures in '" +
@@ -197,6 +196,7 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
   section.solved_at = utcNowIso8601();
   // Re-read the output (it may be another file than --calib) to keep its other sections.
   RigCalibration out = fs::exists(o.out) && o.out != o.calib ? readCalibration(o.out) : calib;
+  out.camera = calib.camera;  // the planes belong to the camera they were solved with
   out.galvo = section;
   out.software_version.clear();
   writeCalibration(o.out, out);

@@ -15,6 +15,8 @@ namespace fs = std::filesystem;
 
 void DemoOptions::check() const {
   if (work_dir.empty()) throw std::invalid_argument("demo: a work folder is required");
+  if (camera_views < 3)
+    throw std::invalid_argument("demo: --views must be >= 3 (the demo calibrates the camera)");
   if (fs::exists(work_dir) && (!fs::is_directory(work_dir) || !fs::is_empty(work_dir)))
     throw std::invalid_argument("demo: work folder '" + work_dir.string() + "' is not empty");
 }
@@ -60,9 +62,8 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
 
   // Calibrate from what is on disk only: the images and the session's board description.
   t0 = std::chrono::steady_clock::now();
-  const SessionInfo info = readSessionInfo(r.session_dir);
   CalibrateCameraOptions cal;
-  cal.board = BoardSpec::parse(info.board);
+  cal.board = sessionBoard(r.session_dir);
   for (const auto& v : listCaptureViews(r.session_dir / session_files::kCameraDir))
     cal.images.push_back(v.image);
   cal.cross_validate = o.cross_validate;

@@ -1,5 +1,6 @@
 #include "core/ops/scan.h"
 
+#include <algorithm>
 #include <chrono>
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
@@ -16,7 +17,8 @@ void ScanOptions::check() const {
   if (calib.empty()) throw std::invalid_argument("scan: --calib is required");
   if (session.empty()) throw std::invalid_argument("scan: --session is required");
   if (out.empty()) throw std::invalid_argument("scan: --out is required");
-  const std::string ext = out.extension().string();
+  std::string ext = out.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
   if (ext != ".ply" && ext != ".pcd" && ext != ".xyz")
     throw std::invalid_argument("scan: --out must end in .ply, .pcd or .xyz (got '" + out.string() +
                                 "')");

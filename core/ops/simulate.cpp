@@ -32,6 +32,9 @@ void SimulateOptions::check() const {
   if (fs::exists(out_dir / session_files::kInfo))
     throw std::invalid_argument("simulate: '" + out_dir.string() +
                                 "' already holds a session; choose an empty folder");
+  if (fs::is_directory(out_dir) && !fs::is_empty(out_dir))
+    throw std::invalid_argument("simulate: --out '" + out_dir.string() +
+                                "' is not empty; choose a new or empty folder");
 }
 
 SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {

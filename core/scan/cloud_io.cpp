@@ -88,7 +88,7 @@ size_t headerLines(const std::string& data, const std::string& end_marker, const
 void readBody(const std::string& data, size_t offset, size_t count,
               const std::vector<std::string>& fields, OrganizedCloud* cloud, const fs::path& file) {
   const size_t stride = fields.size() * 4;
-  if (data.size() < offset + count * stride)
+  if (stride == 0 || offset > data.size() || count > (data.size() - offset) / stride)
     throw std::runtime_error("'" + file.string() + "': truncated: " + std::to_string(count) +
                              " points announced, data for " +
                              std::to_string((data.size() - offset) / stride));

@@ -215,8 +215,12 @@ void captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan, const Pr
     LaserCaptureIndex index;
     index.exposure = plan.exposure;
     index.laser_off = "laser_off.png";
-    writeImageAtomic(dir / index.laser_off, ctx.renderer.expose(scene.baseRadiance(), base_seed,
-                                                                ctx.noise, plan.exposure));
+    // The board-pose image at full exposure (best corners); the laser images darker. The index
+    // records both so the laser-off image can be scaled before it is subtracted.
+    index.laser_off_exposure = 1.0;
+    writeImageAtomic(
+        dir / index.laser_off,
+        ctx.renderer.expose(scene.baseRadiance(), base_seed, ctx.noise, index.laser_off_exposure));
     writeLaserCaptureIndex(dir / kGalvoIndexFile, index);
     GroundTruthGalvoPose gt;
     gt.name = name;

@@ -41,6 +41,18 @@ TEST(Cli, HelpAndUsage) {
   r = runStria("simulate --out /tmp/x --views many");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--views"), std::string::npos) << r.err;
+  r = runStria("simulate --out /tmp/stria-never --views 2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--views"), std::string::npos) << r.err;
+  {
+    test::TempDir full;
+    { std::ofstream(full / "stray.png") << "x"; }
+    r = runStria("simulate --out '" + full.path().string() + "'");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("not empty"), std::string::npos) << r.err;
+  }
+  r = runStria("demo --views 0");
+  EXPECT_EQ(r.exit_code, 2);
   r = runStria("demo --bogus");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--bogus"), std::string::npos) << r.err;
