@@ -337,16 +337,7 @@ TEST(CalibrateGalvo, ProgressReportsAndCancels) {
   EXPECT_THROW(calibrateGalvo(obs, {}, [](double, std::string_view) { return false; }), Cancelled);
 }
 
-// Runs `f`, expecting an exception of type E whose message contains `needle`.
-template <typename E, typename F>
-void expectThrowWith(F f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one containing \"" << needle << "\"";
-  } catch (const E& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
+using test::expectThrowWith;
 
 TEST(CalibrateGalvo, AllPlanesParallelIsAClearError) {
   const SynthGalvo g = SynthGalvo::paperRig(0.0);  // with jitter: not exactly parallel

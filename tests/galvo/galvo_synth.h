@@ -2,9 +2,12 @@
 // A synthetic physical galvo for the galvo tests: a fan laser reflected by a mirror that turns
 // about the galvo x axis, its surface `mirror_offset_mm` off the axis. Only the tests read the
 // truth; the calibration sees the stripe points alone.
+#include <gtest/gtest.h>
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "core/galvo/laser_plane.h"
@@ -141,6 +144,17 @@ inline PlaneError planeError(const Plane& model, const SynthGalvo& g, double u) 
   e.angle_rad = std::acos(std::min(1.0, std::abs(model.normal.dot(t.normal))));
   e.offset_mm = std::abs(model.signedDistance(g.beamPoint(u)));
   return e;
+}
+
+// Runs `f`, expecting an exception of type E whose message contains `needle`.
+template <typename E, typename F>
+void expectThrowWith(F f, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception; expected one containing \"" << needle << "\"";
+  } catch (const E& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace stria::test

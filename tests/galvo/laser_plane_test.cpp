@@ -14,15 +14,7 @@ namespace {
 using test::kDeg;
 using test::SynthGalvo;
 
-template <typename E, typename F>
-void expectThrowWith(F f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one containing \"" << needle << "\"";
-  } catch (const E& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
+using test::expectThrowWith;
 
 TEST(LaserPlane, VoltageLabel) {
   EXPECT_EQ(voltageLabel(1.25), "voltage +1.250 V");
