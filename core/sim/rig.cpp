@@ -7,66 +7,43 @@
 #include <stdexcept>
 
 #include "core/geometry/rotation.h"
+#include "core/io/yaml_util.h"
 
 namespace stria::sim {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Reads keys from one YAML map and names the file and the key path in every error.
+// The rig file's view of one YAML map: io's checked YamlMap (which names the file and the key
+// path in every error) plus the defaults and pose form of this format.
 class Reader {
  public:
-  Reader(const cv::FileNode& node, std::string source, std::string path)
-      : node_(node), source_(std::move(source)), path_(std::move(path)) {}
+  Reader(const cv::FileNode& node, const std::string& source, const std::string& path)
+      : map_(node, source, path) {}
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw std::runtime_error(source_ + ": key '" + join(key) + "': " + what);
+    map_.fail(key, what);
   }
-  bool has(const std::string& key) const { return !node_[key].empty(); }
+  bool has(const std::string& key) const { return map_.has(key); }
   Reader child(const std::string& key) const {
-    const cv::FileNode n = node_[key];
+    const cv::FileNode n = map_.raw(key);
     if (n.empty() || !n.isMap()) fail(key, "missing or not a map");
-    return Reader(n, source_, join(key));
+    return Reader(n, source(), join(key));
   }
-  double number(const std::string& key) const {
-    const cv::FileNode n = node_[key];
-    if (n.empty()) fail(key, "missing");
-    if (!n.isReal() && !n.isInt()) fail(key, "not a number");
-    const double v = static_cast<double>(n);
-    if (!std::isfinite(v)) fail(key, "not finite");
-    return v;
-  }
+  double number(const std::string& key) const { return map_.getReal(key); }
   double number(const std::string& key, double fallback) const {
     return has(key) ? number(key) : fallback;
   }
-  int integer(const std::string& key) const {
-    const double v = number(key);
-    if (v != std::floor(v)) fail(key, "not an integer");
-    return static_cast<int>(v);
-  }
+  int integer(const std::string& key) const { return map_.getInt(key); }
   int integer(const std::string& key, int fallback) const {
     return has(key) ? integer(key) : fallback;
   }
-  std::string text(const std::string& key) const {
-    const cv::FileNode n = node_[key];
-    if (n.empty() || !n.isString()) fail(key, "missing or not a string");
-    return static_cast<std::string>(n);
-  }
+  std::string text(const std::string& key) const { return map_.getString(key); }
   std::string text(const std::string& key, const std::string& fallback) const {
-    return has(key) ? text(key) : fallback;
+    return map_.getString(key, fallback);
   }
   std::vector<double> numbers(const std::string& key, size_t count) const {
-    const cv::FileNode n = node_[key];
-    if (n.empty() || !n.isSeq()) fail(key, "missing or not a sequence");
-    if (count != 0 && n.size() != count)
-      fail(key, "expected " + std::to_string(count) + " numbers, got " + std::to_string(n.size()));
-    std::vector<double> out;
-    for (const auto& item : n) {
-      if (!item.isReal() && !item.isInt()) fail(key, "contains a non-number");
-      out.push_back(static_cast<double>(item));
-      if (!std::isfinite(out.back())) fail(key, "contains a non-finite number");
-    }
-    return out;
+    return map_.getReals(key, count);
   }
   Eigen::Vector3d vec3(const std::string& key) const {
     const auto v = numbers(key, 3);
@@ -81,14 +58,12 @@ class Reader {
     T.linear() = rotationFromValues(RotationConvention::KukaABC, {abc[0], abc[1], abc[2]});
     return T;
   }
-  const cv::FileNode& node() const { return node_; }
-  const std::string& source() const { return source_; }
-  std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const cv::FileNode& node() const { return map_.node(); }
+  std::string source() const { return map_.file().string(); }
+  std::string join(const std::string& key) const { return map_.keyPath(key); }
 
  private:
-  cv::FileNode node_;
-  std::string source_;
-  std::string path_;
+  YamlMap map_;
 };
 
 void requireRange(const Reader& r, const std::string& key, double v, double lo, double hi) {
