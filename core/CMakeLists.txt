@@ -31,10 +31,13 @@ file(READ "${CMAKE_SOURCE_DIR}/resources/rigs/paper.yaml" STRIA_PAPER_RIG_YAML)
 configure_file(sim/builtin_rigs.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_rigs.cpp" @ONLY)
 target_sources(stria_sim PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_rigs.cpp")
 
+stria_module(handeye DEPS stria_camera stria_geometry Ceres::ceres opencv_calib3d)
+stria_module(target DEPS stria_geometry)
 stria_module(scan DEPS stria_galvo stria_stripe stria_camera stria_io stria_geometry)
-stria_module(ops DEPS stria_io stria_scan stria_galvo stria_stripe stria_camera stria_robot
+stria_module(ops DEPS stria_io stria_scan stria_handeye stria_target stria_galvo stria_stripe stria_camera stria_robot
              stria_geometry stria_sim Ceres::ceres)
 
 add_library(stria_core INTERFACE)
-target_link_libraries(stria_core INTERFACE stria_ops stria_sim stria_io stria_scan stria_galvo
+target_link_libraries(stria_core INTERFACE stria_ops stria_sim stria_io stria_scan stria_handeye
+                      stria_target stria_galvo
                       stria_stripe stria_camera stria_robot stria_geometry)

@@ -18,7 +18,7 @@ target_compile_definitions(stria_test_support PUBLIC
   STRIA_BINARY="$<TARGET_FILE:stria>")
 
 # One GoogleTest executable per module folder: tests/<module>/*_test.cpp.
-set(STRIA_TEST_MODULES geometry camera robot stripe galvo scan sim io ops app)
+set(STRIA_TEST_MODULES geometry camera robot stripe galvo handeye target scan sim io ops app)
 foreach(module IN LISTS STRIA_TEST_MODULES)
   file(GLOB test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp")
   if(test_sources)
