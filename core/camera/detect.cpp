@@ -37,6 +37,33 @@ void makeRightHanded(std::vector<cv::Point2f>* pts, int cols, int rows) {
     std::reverse(pts->begin() + i * cols, pts->begin() + (i + 1) * cols);
 }
 
+// Mean grey value of the chessboard square whose corners are points (i, j), (i, j+1), (i+1, j),
+// (i+1, j+1), sampled in a small window at its centre.
+double squareBrightness(const cv::Mat& gray, const std::vector<cv::Point2f>& pts, int cols, int i,
+                        int j) {
+  const auto at = [&](int r, int c) { return pts[static_cast<size_t>(r * cols + c)]; };
+  const cv::Point2f centre = (at(i, j) + at(i, j + 1) + at(i + 1, j) + at(i + 1, j + 1)) * 0.25f;
+  cv::Mat patch;
+  cv::getRectSubPix(gray, cv::Size(3, 3), centre, patch, CV_32F);
+  return cv::mean(patch)[0];
+}
+
+// When cols + rows is odd a half turn changes the colour pattern, so the colours fix which end is
+// point 0: the square between points 0, 1, cols and cols + 1 is dark (detect.h). Votes over all
+// squares, so a reflection or a shadow on a few squares cannot flip it. Returns true when the
+// orientation is fixed this way.
+bool makeOriginSquareDark(const cv::Mat& gray, std::vector<cv::Point2f>* pts, int cols, int rows) {
+  if (cols < 2 || rows < 2 || (cols + rows) % 2 == 0) return false;
+  double score = 0;  // > 0: the current order has dark squares where the convention wants them
+  for (int i = 0; i + 1 < rows; ++i)
+    for (int j = 0; j + 1 < cols; ++j) {
+      const double b = squareBrightness(gray, *pts, cols, i, j);
+      score += ((i + j) % 2 == 0) ? -b : b;
+    }
+  if (score < 0) std::reverse(pts->begin(), pts->end());  // a half turn in the board plane
+  return true;
+}
+
 bool detectSB(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f>* pts) {
   return cv::findChessboardCornersSB(
       gray, board.patternSize(), *pts,
@@ -147,6 +174,10 @@ Detection detectBoard(const cv::Mat& image, const BoardSpec& board, ChessboardDe
     return d;
   }
   if (board.type != BoardType::AsymmetricCircles) makeRightHanded(&pts, board.cols, board.rows);
+  if (board.type == BoardType::Chessboard)
+    d.orientation_unique = makeOriginSquareDark(gray, &pts, board.cols, board.rows);
+  else
+    d.orientation_unique = board.type == BoardType::AsymmetricCircles;
   d.found = true;
   d.points = std::move(pts);
   return d;

@@ -19,6 +19,10 @@ struct Detection {
   // board.pointCount() points when found, in BoardSpec::objectPoints() order; empty otherwise.
   std::vector<cv::Point2f> points;
   std::string method;  // "sb+subpix", "sb", "classic" or "circles"; empty when not found
+  // True when the board's own pattern fixes which end is point 0, so T_cam_board is the same
+  // physical frame in every image (needed by hand-eye calibration): chessboards with cols + rows
+  // odd, and asymmetric circle grids.
+  bool orientation_unique = false;
 };
 
 // Converts an 8- or 16-bit, 1-, 3- or 4-channel image to 8-bit gray (16-bit is scaled so that
@@ -33,9 +37,11 @@ cv::Mat toGray8(const cv::Mat& image);
 // made right-handed in the image (each row is reversed if needed so that, seen in the image,
 // board x -> board y turns clockwise like u -> v), which means the board frame's z axis always
 // points away from the camera, T_cam_board is a "front" view, and SB and Classic agree up to
-// the board's 180-degree symmetry. That remaining 180-degree ambiguity of a plain chessboard or
-// grid is not resolved: which end is point 0 is OpenCV's choice. Asymmetric grids keep
-// OpenCV's order (their layout fixes the orientation).
+// the board's 180-degree symmetry. For a chessboard with cols + rows odd, that half turn changes
+// the colours, so it is resolved: the square between points 0, 1, cols and cols + 1 (board x and
+// y in [0, square]) is dark. For other chessboards and symmetric circle grids the 180-degree
+// ambiguity remains (which end is point 0 is OpenCV's choice; orientation_unique is false).
+// Asymmetric grids keep OpenCV's order (their layout fixes the orientation).
 Detection detectBoard(const cv::Mat& image, const BoardSpec& board,
                       ChessboardDetector detector = ChessboardDetector::Auto);
 

@@ -89,6 +89,38 @@ TEST(DetectBoard, MirroredOrderIsMadeRightHanded) {
   EXPECT_GT(ex.x * ey.y - ex.y * ey.x, 0);
 }
 
+// A 9x6 board (cols + rows odd): the colours fix point 0 whatever the board's rotation in the
+// image, including half turns, so the order matches the truth without the symmetry allowance.
+TEST(DetectBoard, OddChessboardOriginIsTheDarkSquareAtAnyRotation) {
+  const BoardSpec board = BoardSpec::parse("chessboard:9x6:25");
+  const int cols = 9, rows = 6, square = 40;
+  for (double angle : {0.3, 0.3 + M_PI, 1.9, 1.9 + M_PI, -1.2}) {
+    const cv::Matx33d H =
+        placement(cv::Size((cols + 3) * square, (rows + 3) * square), kImage, 1.0, angle, 1e-4);
+    const test::RenderedBoard r = renderChessboard(cols, rows, square, H, kImage);
+    for (auto det : {ChessboardDetector::Auto, ChessboardDetector::Classic}) {
+      const Detection d = detectBoard(r.image, board, det);
+      ASSERT_TRUE(d.found) << angle;
+      EXPECT_TRUE(d.orientation_unique);
+      double direct = 0;
+      for (size_t k = 0; k < r.truth.size(); ++k)
+        direct = std::max(direct, static_cast<double>(cv::norm(d.points[k] - r.truth[k])));
+      EXPECT_LT(direct, 0.3) << "angle " << angle << ": point 0 is not at the dark origin square";
+    }
+  }
+}
+
+// With cols + rows even a half turn looks the same, so the detector cannot tell.
+TEST(DetectBoard, EvenChessboardOrientationIsNotUnique) {
+  const BoardSpec board = BoardSpec::parse("chessboard:8x6:25");
+  const int cols = 8, rows = 6, square = 40;
+  const cv::Matx33d H =
+      placement(cv::Size((cols + 3) * square, (rows + 3) * square), kImage, 1.0, 0.4, 1e-4);
+  const Detection d = detectBoard(renderChessboard(cols, rows, square, H, kImage).image, board);
+  ASSERT_TRUE(d.found);
+  EXPECT_FALSE(d.orientation_unique);
+}
+
 TEST(DetectBoard, SixteenBitAndColourImages) {
   const BoardSpec board = BoardSpec::parse("chessboard:9x6:25");
   const test::RenderedBoard r = tiltedChessboard();
