@@ -176,14 +176,18 @@ cv::FileStorage openYamlForRead(const fs::path& path) {
     throw std::runtime_error(quoted(path) + ": file is empty");
   if (text.find('\0') != std::string::npos)
     throw std::runtime_error(quoted(path) + ": not a text file (contains NUL bytes)");
+  // JSON (cv::FileStorage's JSON subset) is recognised by its opening brace.
+  const bool json = text[text.find_first_not_of(" \t\r\n")] == '{';
+  const char* format = json ? "JSON" : "YAML";
   int added_lines = 0;
-  if (text.rfind("%YAML", 0) != 0) {
+  if (!json && text.rfind("%YAML", 0) != 0) {
     text.insert(0, "%YAML:1.0\n");
     added_lines = 1;
   }
   cv::FileStorage fs;
   try {
-    fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+    fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY |
+                      (json ? cv::FileStorage::FORMAT_JSON : cv::FileStorage::FORMAT_YAML));
   } catch (const cv::Exception& e) {
     // OpenCV's parser puts "(line): message" into e.func.
     std::string detail = !e.func.empty() ? e.func : e.err;
@@ -197,9 +201,10 @@ cv::FileStorage openYamlForRead(const fs::path& path) {
         }
       }
     }
-    throw std::runtime_error(quoted(path) + ": not valid YAML: " + detail);
+    throw std::runtime_error(quoted(path) + ": not valid " + format + ": " + detail);
   }
-  if (!fs.isOpened()) throw std::runtime_error(quoted(path) + ": cannot be parsed as YAML");
+  if (!fs.isOpened())
+    throw std::runtime_error(quoted(path) + ": cannot be parsed as " + std::string(format));
   const cv::FileNode root = fs.root();
   if (root.isNone()) throw std::runtime_error(quoted(path) + ": file has no content");
   if (!root.isMap())

@@ -30,7 +30,8 @@ void writeYamlAtomic(const std::filesystem::path& path,
 // a folder, unreadable, empty, binary (NUL bytes), not parseable YAML (with the line number), or
 // has no map of keys at the top level. Files without the "%YAML:1.0" header (plain YAML, e.g.
 // ROS camera_info) are accepted. OpenCV's YAML subset applies: continuation lines of a flow
-// sequence must be indented deeper than their key.
+// sequence must be indented deeper than their key. A file whose text starts with '{' is read as
+// JSON (cv::FileStorage's JSON), so every YAML reader also takes the JSON form of its file.
 cv::FileStorage openYamlForRead(const std::filesystem::path& path);
 
 }  // namespace stria

@@ -125,6 +125,8 @@ void writeCalibration(const std::filesystem::path& path, const RigCalibration& r
     writeYamlString(fs, "created_at", created);
     if (rig.camera) writeCameraSection(fs, *rig.camera);
     if (rig.galvo) writeGalvoSection(fs, *rig.galvo);
+    if (rig.handeye) writeHandEyeSection(fs, *rig.handeye);
+    if (rig.tool) writeToolSection(fs, *rig.tool);
   });
 }
 
@@ -147,6 +149,8 @@ RigCalibration readCalibration(const std::filesystem::path& path) {
   rig.created_at = top.getString("created_at", "");
   if (top.has("camera")) rig.camera = readCameraSection(top.getMap("camera"));
   if (top.has("galvo")) rig.galvo = readGalvoSection(top.getMap("galvo"));
+  if (top.has("handeye")) rig.handeye = readHandEyeSection(top.getMap("handeye"));
+  if (top.has("tool")) rig.tool = readToolSection(top.getMap("tool"));
   return rig;
 }
 

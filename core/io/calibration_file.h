@@ -12,12 +12,17 @@
 //      model (paper|mirror), T_cam_galvo (16, row-major), u0, phi_coeffs, mirror_offset_mm,
 //      mirror_angle_rad, voltages, plane_rms_mm, phi_residuals_rad, rms_mm, holdout_rms_mm,
 //      other_model, other_rms_mm, other_holdout_rms_mm, solved_at
+//   handeye:                     # optional section (handeye_section.h)
+//      setup, method, X, Y (16 each), residual RMS, standard deviations, poses_used, solved_at
+//   tool:                        # optional section (handeye_section.h)
+//      T_flange_tool, T_tool_board (16 each), source, solved_at
 //
 // Sections are optional top-level maps; readers ignore top-level keys they do not know, so a
 // later section (handeye, tool) is one more std::optional member plus a read/write pair in
 // calibration_file.cpp. Changing the meaning of an existing key needs a format_version bump.
 #include "core/camera/camera_model.h"
 #include "core/io/galvo_section.h"
+#include "core/io/handeye_section.h"
 
 #include <array>
 #include <filesystem>
@@ -45,6 +50,8 @@ struct RigCalibration {
   std::string created_at;                          // ISO 8601 UTC; empty: written as now
   std::optional<CameraSection> camera;
   std::optional<GalvoSection> galvo;
+  std::optional<HandEyeSection> handeye;
+  std::optional<ToolSection> tool;
 };
 
 // Atomic write. Throws std::invalid_argument naming the field when a section holds an unusable

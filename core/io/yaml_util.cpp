@@ -1,6 +1,8 @@
 #include "core/io/yaml_util.h"
 #include <array>
 
+#include "core/geometry/rotation.h"
+
 #include <charconv>
 #include <cmath>
 #include <locale>
@@ -184,6 +186,20 @@ Pose getRowMajorPose(const YamlMap& map, std::string_view key) {
   } catch (const std::invalid_argument& e) {
     map.fail(key, e.what());
   }
+}
+
+Pose getPose(const YamlMap& map, std::string_view key) {
+  const cv::FileNode node = map.raw(key);
+  if (node.isSeq()) return getRowMajorPose(map, key);
+  if (!node.isMap())
+    map.fail(key, "must be 16 numbers (row-major 4x4) or a map {xyz_mm: [3], abc_deg: [3]}, got " +
+                      describeYamlNode(node));
+  const YamlMap p = map.getMap(key);
+  const auto xyz = p.getReals("xyz_mm", 3);
+  const auto abc = p.getReals("abc_deg", 3);
+  constexpr double kDeg = M_PI / 180.0;
+  return poseFromXYZValues(RotationConvention::KukaABC, xyz[0], xyz[1], xyz[2],
+                           {abc[0] * kDeg, abc[1] * kDeg, abc[2] * kDeg});
 }
 
 }  // namespace stria

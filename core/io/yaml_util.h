@@ -52,6 +52,10 @@ class YamlMap {
 // rigid transform.
 Pose getRowMajorPose(const YamlMap& map, std::string_view key);
 
+// A pose given either as 16 numbers (row-major 4x4, mm) or as {xyz_mm: [x, y, z], abc_deg: [a, b,
+// c]} with KUKA A B C angles (ZYX intrinsic, degrees), the form rig files use.
+Pose getPose(const YamlMap& map, std::string_view key);
+
 // Short description of a node's value for messages: 12, 3.5, .nan, "text", a sequence, a map.
 std::string describeYamlNode(const cv::FileNode& node);
 

@@ -50,14 +50,7 @@ class Reader {
     return {v[0], v[1], v[2]};
   }
   // A pose map: xyz_mm [x, y, z] and abc_deg [A, B, C] (KUKA ZYX intrinsic).
-  Pose pose(const std::string& key) const {
-    const Reader p = child(key);
-    Pose T = Pose::Identity();
-    T.translation() = p.vec3("xyz_mm");
-    const Eigen::Vector3d abc = p.vec3("abc_deg") * kDeg;
-    T.linear() = rotationFromValues(RotationConvention::KukaABC, {abc[0], abc[1], abc[2]});
-    return T;
-  }
+  Pose pose(const std::string& key) const { return getPose(map_, key); }
   const cv::FileNode& node() const { return map_.node(); }
   std::string source() const { return map_.file().string(); }
   std::string join(const std::string& key) const { return map_.keyPath(key); }

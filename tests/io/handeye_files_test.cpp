@@ -1,0 +1,136 @@
+// Hand-eye files: the calibration file's handeye and tool sections, pose-pair files (YAML and
+// JSON) and the board-on-tool mount drawing.
+#include <gtest/gtest.h>
+
+#include "core/io/calibration_file.h"
+#include "core/io/pose_pairs_file.h"
+#include "core/io/tool_board_file.h"
+#include "support/test_support.h"
+#include "tests/io/io_test_util.h"
+
+namespace stria {
+namespace {
+
+using test::contains;
+using test::errorOf;
+using test::TempDir;
+using test::writeText;
+
+Pose samplePose(double k) {
+  Pose T = Pose::Identity();
+  T.linear() = Eigen::AngleAxisd(0.3 * k + 0.1, Eigen::Vector3d(1, -2, k).normalized()).matrix();
+  T.translation() << 100 * k, -50 + k, 900.125;
+  return T;
+}
+
+TEST(HandEyeFiles, SectionsRoundTripExactly) {
+  TempDir dir("io");
+  RigCalibration rig;
+  HandEyeSection h;
+  h.setup = "eye-in-hand";
+  h.method = "refined";
+  h.X = samplePose(1);
+  h.Y = samplePose(2);
+  h.rms_rot_deg = 0.01;
+  h.rms_trans_mm = 0.2;
+  h.rms_reproj_px = 0.05;
+  h.std_X_trans_mm << 0.1, 0.2, 0.3;
+  h.std_Y_rot_deg << 0.001, 0.002, 0.003;
+  h.poses_used = 20;
+  h.inconsistent_poses = {"pose_003"};
+  rig.handeye = h;
+  ToolSection t;
+  t.T_flange_tool = samplePose(3);
+  t.T_tool_board = samplePose(4);
+  t.source = "tool_board.yaml";
+  rig.tool = t;
+  writeCalibration(dir / "rig.yaml", rig);
+  const RigCalibration back = readCalibration(dir / "rig.yaml");
+  ASSERT_TRUE(back.handeye && back.tool);
+  EXPECT_EQ(back.handeye->setup, "eye-in-hand");
+  EXPECT_TRUE(back.handeye->X.isApprox(h.X, 1e-15));
+  EXPECT_TRUE(back.handeye->Y.isApprox(h.Y, 1e-15));
+  EXPECT_EQ(back.handeye->std_X_trans_mm, h.std_X_trans_mm);
+  EXPECT_EQ(back.handeye->std_Y_rot_deg, h.std_Y_rot_deg);
+  EXPECT_EQ(back.handeye->inconsistent_poses, h.inconsistent_poses);
+  EXPECT_EQ(back.handeye->poses_used, 20);
+  EXPECT_TRUE(back.tool->T_flange_tool.isApprox(t.T_flange_tool, 1e-15));
+  EXPECT_EQ(back.tool->source, "tool_board.yaml");
+}
+
+TEST(HandEyeFiles, BadSectionNamesTheKey) {
+  TempDir dir("io");
+  writeText(dir / "rig.yaml",
+            "%YAML:1.0\nformat_version: 1\nhandeye:\n   setup: eye-on-hand\n   X: [1]\n");
+  std::string msg = errorOf([&] { readCalibration(dir / "rig.yaml"); });
+  EXPECT_TRUE(contains(msg, "handeye.setup")) << msg;
+  writeText(dir / "rig.yaml", "%YAML:1.0\nformat_version: 1\ntool:\n   T_flange_tool: [1, 2, 3]\n");
+  msg = errorOf([&] { readCalibration(dir / "rig.yaml"); });
+  EXPECT_TRUE(contains(msg, "tool.T_flange_tool")) << msg;
+}
+
+TEST(HandEyeFiles, PosePairsRoundTripInYamlAndJson) {
+  TempDir dir("io");
+  PosePairsFile f;
+  f.setup = "eye-to-hand";
+  for (int k = 0; k < 4; ++k)
+    f.pairs.push_back({"pose_00" + std::to_string(k), samplePose(k), samplePose(k + 0.5)});
+  for (const char* name : {"pairs.yaml", "pairs.json"}) {
+    writePosePairs(dir / name, f);
+    const PosePairsFile back = readPosePairs(dir / name);
+    ASSERT_EQ(back.pairs.size(), 4u) << name;
+    EXPECT_EQ(back.setup, "eye-to-hand");
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(back.pairs[k].name, f.pairs[k].name);
+      EXPECT_TRUE(back.pairs[k].T_base_flange.isApprox(f.pairs[k].T_base_flange, 1e-15));
+      EXPECT_TRUE(back.pairs[k].T_cam_board.isApprox(f.pairs[k].T_cam_board, 1e-15));
+    }
+  }
+  EXPECT_EQ(test::readText(dir / "pairs.json").front(), '{');
+}
+
+TEST(HandEyeFiles, BadPosePairsNameFileAndKey) {
+  TempDir dir("io");
+  const std::string id = "[1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]";
+  const std::string skew = "[1, 0.5, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]";
+  struct Case {
+    std::string text, key;
+  } cases[] = {
+      {"units: m\nsetup: eye-to-hand\npairs:\n  - {T_base_flange: " + id + ", T_cam_board: " + id +
+           "}\n",
+       "units"},
+      {"units: mm\nsetup: hand-in-eye\npairs: []\n", "setup"},
+      {"units: mm\npairs: []\n", "pairs"},
+      {"units: mm\npairs:\n  - {T_base_flange: " + id + "}\n", "pairs[0].T_cam_board"},
+      {"units: mm\npairs:\n  - {T_base_flange: " + id + ", T_cam_board: " + id +
+           "}\n  - {T_base_flange: " + skew + ", T_cam_board: " + id + "}\n",
+       "pairs[1].T_base_flange"},
+  };
+  for (const auto& c : cases) {
+    writeText(dir / "p.yaml", c.text);
+    const std::string msg = errorOf([&] { readPosePairs(dir / "p.yaml"); });
+    EXPECT_TRUE(contains(msg, "p.yaml") && contains(msg, "'" + c.key + "'"))
+        << c.key << ": " << msg;
+  }
+}
+
+TEST(HandEyeFiles, ToolBoardFormsAndErrors) {
+  TempDir dir("io");
+  writeText(dir / "paper.yaml", "format_version: 1\nform: paper\nt_mm: [10, 20, 30]\n");
+  const Pose p = readToolBoard(dir / "paper.yaml");
+  EXPECT_EQ(p.linear().col(0), Eigen::Vector3d(0, 0, 1));  // board x along tool z
+  EXPECT_EQ(p.translation(), Eigen::Vector3d(10, 20, 30));
+  writeText(dir / "abc.yaml",
+            "format_version: 1\nT_tool_board: {xyz_mm: [75, -87.5, -120], abc_deg: [90, 0, 0]}\n");
+  const Pose a = readToolBoard(dir / "abc.yaml");
+  EXPECT_NEAR((a.linear().col(0) - Eigen::Vector3d(0, 1, 0)).norm(), 0, 1e-12);
+  writeToolBoard(dir / "out.yaml", samplePose(2));
+  EXPECT_TRUE(readToolBoard(dir / "out.yaml").isApprox(samplePose(2), 1e-15));
+  writeText(dir / "bad.yaml", "format_version: 1\nform: halcon\n");
+  EXPECT_TRUE(contains(errorOf([&] { readToolBoard(dir / "bad.yaml"); }), "'form'"));
+  writeText(dir / "none.yaml", "format_version: 1\n");
+  EXPECT_TRUE(contains(errorOf([&] { readToolBoard(dir / "none.yaml"); }), "T_tool_board"));
+}
+
+}  // namespace
+}  // namespace stria
