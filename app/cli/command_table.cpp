@@ -29,13 +29,15 @@ const std::vector<Command>& commands() {
        runDemo},
       {"simulate", "render a session folder (images, robot poses, ground truth) from a rig",
        "usage: stria simulate --out DIR [--rig RIG.yaml] [--seed N] [--views N]\n"
-       "                      [--galvo-poses N] [--galvo-voltages N] [--scan-steps N]\n"
-       "                      [--no-noise] [--json]\n"
+       "                      [--galvo-poses N] [--galvo-voltages N] [--handeye-poses N]\n"
+       "                      [--scan-steps N] [--no-noise] [--json]\n"
        "\n"
        "Writes a session folder (docs/session-layout.md) as the real cell would be captured:\n"
        "camera/view_NNN.png with the board held by the robot at varied poses and\n"
        "camera/view_NNN.yaml with the flange pose as the controller reports it; galvo/pose_NNN/\n"
-       "with a laser-off image and one laser-on image per voltage; scan/scan_000/ with a sweep\n"
+       "with a laser-off image and one laser-on image per voltage; handeye/pose_NNN.png + .yaml\n"
+       "with the board on the tool turned about varied axes, handeye/pairs.yaml (the same poses\n"
+       "as a pose-pairs file) and handeye/tool_board.yaml (the mount drawing); scan/scan_000/ with a sweep\n"
        "of the rig's objects; session.yaml; and ground_truth.yaml (for tests and reports).\n"
        "\n"
        "  --out DIR            new or empty folder for the session\n"
@@ -44,9 +46,11 @@ const std::vector<Command>& commands() {
        "  --views N            camera-calibration views (default 20; 0 skips)\n"
        "  --galvo-poses N      board poses of the galvo set (default 4; 0 skips)\n"
        "  --galvo-voltages N   voltages per board pose, over the rig's range (default 11)\n"
+       "  --handeye-poses N    robot poses of the hand-eye set (default 20; 0 skips)\n"
        "  --scan-steps N       frames of the scan sweep (default 400; 0 skips)\n"
        "  --no-noise           no sensor noise, robot repeatability or galvo jitter (blur stays)\n"
-       "  --json               print {session, camera_views, galvo_images, scan_frames, seconds,\n"
+       "  --json               print {session, camera_views, galvo_images, handeye_poses,\n"
+       "                       scan_frames, seconds,\n"
        "                       rig, seed}\n",
        runSimulate},
       {"calibrate camera", "calibrate camera intrinsics from board images",

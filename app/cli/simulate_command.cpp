@@ -14,6 +14,7 @@ int runSimulate(Args& args) {
   o.camera_views = static_cast<int>(args.integer("--views", 20));
   o.galvo_poses = static_cast<int>(args.integer("--galvo-poses", 4));
   o.galvo_voltages = static_cast<int>(args.integer("--galvo-voltages", 11));
+  o.handeye_poses = static_cast<int>(args.integer("--handeye-poses", 20));
   o.scan_steps = static_cast<int>(args.integer("--scan-steps", 400));
   o.noise = !args.flag("--no-noise");
   const bool json = args.flag("--json");
@@ -24,6 +25,7 @@ int runSimulate(Args& args) {
     printJson({{"session", r.session_dir.string()},
                {"camera_views", r.camera_views},
                {"galvo_images", r.galvo_images},
+               {"handeye_poses", r.handeye_poses},
                {"scan_frames", r.scan_frames},
                {"seconds", r.seconds},
                {"rig", o.rig.name},
@@ -31,9 +33,10 @@ int runSimulate(Args& args) {
   } else {
     std::printf(
         "wrote session %s from rig '%s' (seed %llu) in %.1f s:\n  %d camera views, %d galvo "
-        "images (%d board poses x %d voltages + laser-off), %d scan frames\n",
+        "images (%d board poses x %d voltages + laser-off), %d hand-eye poses, %d scan frames\n",
         r.session_dir.c_str(), o.rig.name.c_str(), static_cast<unsigned long long>(o.seed),
-        r.seconds, r.camera_views, r.galvo_images, o.galvo_poses, o.galvo_voltages, r.scan_frames);
+        r.seconds, r.camera_views, r.galvo_images, o.galvo_poses, o.galvo_voltages, r.handeye_poses,
+        r.scan_frames);
   }
   return 0;
 }

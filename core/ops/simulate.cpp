@@ -25,6 +25,7 @@ void SimulateOptions::check() const {
   range("--views", camera_views, 3, 500);
   range("--galvo-poses", galvo_poses, 2, 50);
   range("--scan-steps", scan_steps, 2, 10000);
+  range("--handeye-poses", handeye_poses, 3, 500);
   if (galvo_poses != 0 && (galvo_voltages < 2 || galvo_voltages > 1000))
     throw std::invalid_argument("simulate: --galvo-voltages must be between 2 and 1000");
   if (fs::exists(out_dir) && !fs::is_directory(out_dir))
@@ -61,6 +62,7 @@ SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
   truth.T_base_cam = rig.camera.T_base_cam;
   truth.T_flange_board = rig.robot.T_flange_board;
   truth.T_flange_tool = rig.robot.T_flange_tool;
+  truth.T_tool_board = rig.robot.T_tool_board;
   truth.T_cam_galvo = rig.galvo.T_cam_galvo;
 
   reportProgress(progress, 0.0, "preparing the virtual camera");
@@ -71,7 +73,8 @@ SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
   // Rough shares of the time, for the progress bar.
   const double w_cam = o.camera_views * 0.4,
                w_galvo = o.galvo_poses * (0.4 + 0.08 * o.galvo_voltages),
-               w_scan = o.scan_steps * 0.08, total = w_cam + w_galvo + w_scan + 1e-9;
+               w_he = o.handeye_poses * 0.5, w_scan = o.scan_steps * 0.08,
+               total = w_cam + w_galvo + w_he + w_scan + 1e-9;
   SimulateResult r;
   if (o.camera_views > 0) {
     sim::captureCameraViews(ctx, o.camera_views, scaledProgress(progress, 0, w_cam / total));
@@ -85,12 +88,21 @@ SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
                          scaledProgress(progress, w_cam / total, (w_cam + w_galvo) / total));
     r.galvo_images = o.galvo_poses * (o.galvo_voltages + 1);
   }
+  if (o.handeye_poses > 0) {
+    sim::HandEyeCapturePlan plan;
+    plan.poses = o.handeye_poses;
+    sim::captureHandEyeSet(ctx, plan,
+                           scaledProgress(progress, (w_cam + w_galvo) / total,
+                                          (w_cam + w_galvo + w_he) / total));
+    r.handeye_poses = o.handeye_poses;
+  }
   if (o.scan_steps > 0) {
     sim::ScanPlan plan;
     plan.from_volts = rig.galvo.voltage_min;
     plan.to_volts = rig.galvo.voltage_max;
     plan.steps = o.scan_steps;
-    sim::captureScan(ctx, plan, scaledProgress(progress, (w_cam + w_galvo) / total, 1.0));
+    sim::captureScan(ctx, plan,
+                     scaledProgress(progress, (w_cam + w_galvo + w_he) / total, 1.0));
     r.scan_frames = o.scan_steps;
   }
   sim::writeGroundTruth(o.out_dir / session_files::kGroundTruth, truth);

@@ -1,7 +1,8 @@
 #pragma once
 // `stria simulate`: renders a session folder from the virtual rig as an engineer would capture
 // it with the real cell: camera-calibration views (the robot holding the board), the galvo
-// calibration set (laser-off + laser-on images per board pose), a scan sweep of the rig's
+// calibration set (laser-off + laser-on images per board pose), the hand-eye set (board on the
+// tool at varied orientations, with pose files and a pose-pairs file), a scan sweep of the rig's
 // objects, and ground_truth.yaml beside them.
 #include <cstdint>
 #include <filesystem>
@@ -19,6 +20,7 @@ struct SimulateOptions {
   int camera_views = 20;  // 0 skips the camera set
   int galvo_poses = 4;    // 0 skips the galvo set
   int galvo_voltages = 11;
+  int handeye_poses = 20;  // 0 skips the hand-eye set
   int scan_steps = 400;  // 0 skips the scan
   bool noise = true;     // false: no sensor noise, robot repeatability or galvo jitter (blur stays)
   void check() const;
@@ -28,6 +30,7 @@ struct SimulateResult {
   std::filesystem::path session_dir;
   int camera_views = 0;
   int galvo_images = 0;
+  int handeye_poses = 0;
   int scan_frames = 0;
   double seconds = 0;
 };

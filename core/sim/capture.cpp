@@ -1,5 +1,7 @@
 #include "core/sim/capture.h"
 
+#include "core/sim/capture_steps.h"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
@@ -16,57 +18,11 @@
 namespace stria::sim {
 namespace fs = std::filesystem;
 
-namespace {
-
-std::vector<double> degrees(const Eigen::VectorXd& q) {
-  std::vector<double> out;
-  for (Eigen::Index i = 0; i < q.size(); ++i) out.push_back(q[i] * 180.0 / M_PI);
-  return out;
-}
-
-void writeFlangePose(const CaptureContext& ctx, const RobotState& state, const fs::path& file) {
-  RobotPoseRecord pose;
-  pose.convention = ctx.rig.robot.convention;
-  pose.T_base_flange = state.T_base_flange_reported;
-  pose.joints_deg = degrees(state.joints);
-  writeRobotPose(file, pose);
-}
-
-// The board must stay above the table (base z = 0) and within the robot's reach.
-bool boardPlaceable(const CaptureContext& ctx, const Pose& T_cam_board) {
-  const Rig& rig = ctx.rig;
-  for (const auto& p : boardOutline(rig.board))
-    if ((rig.camera.T_base_cam * T_cam_board * p).z() < 20) return false;
-  const Pose target = rig.camera.T_base_cam * T_cam_board * rig.robot.T_flange_board.inverse();
-  return rig.robot.truth.inverse(target, ctx.robot.state().joints).has_value();
-}
-
-// Moves the robot so the board is at `T_cam_board_planned`; returns where it really is.
-std::pair<RobotState, Pose> holdBoard(CaptureContext& ctx, const Pose& T_cam_board_planned,
-                                      const std::string& what) {
-  const Rig& rig = ctx.rig;
-  const Pose target =
-      rig.camera.T_base_cam * T_cam_board_planned * rig.robot.T_flange_board.inverse();
-  const auto state = ctx.robot.placeTrueFlange(target);
-  if (!state) throw std::runtime_error("simulate: robot cannot reach " + what);
-  const Pose T_cam_board =
-      rig.camera.T_base_cam.inverse() * state->T_base_flange_true * rig.robot.T_flange_board;
-  return {*state, T_cam_board};
-}
-
-Scene sceneWithBoard(const Rig& rig, const Pose& T_cam_board) {
-  Scene scene;
-  scene.surfaces.push_back(boardSurface(rig.board, T_cam_board));
-  const Pose T_cam_base = rig.camera.T_base_cam.inverse();
-  for (const auto& obj : rig.objects) addObjectSurfaces(obj, T_cam_base, scene);
-  return scene;
-}
-
-void saveTruth(const CaptureContext& ctx) {
-  writeGroundTruth(ctx.session / session_files::kGroundTruth, ctx.truth);
-}
-
-}  // namespace
+using capture_steps::boardPlaceable;
+using capture_steps::holdBoard;
+using capture_steps::saveTruth;
+using capture_steps::sceneWithBoard;
+using capture_steps::writeFlangePose;
 
 void captureCameraViews(CaptureContext& ctx, int views, const Progress& progress) {
   const Rig& rig = ctx.rig;

@@ -34,6 +34,19 @@ struct GalvoCapturePlan {
 // laser-off image and one laser-on image per voltage.
 void captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan, const Progress& progress);
 
+struct HandEyeCapturePlan {
+  int poses = 20;
+  double max_rotation_deg = 30;  // board rotations about varied axes, from a central pose
+  double min_rotation_deg = 8;
+};
+// handeye/pose_NNN.png + .yaml (the flange pose as the controller reported it), handeye/
+// tool_board.yaml (the board-on-tool mount drawing) and handeye/pairs.yaml: the same poses as a
+// pose-pairs file, with T_cam_board measured from each image by a camera whose intrinsics are
+// known exactly (as a vendor-calibrated camera would report; the session route instead uses
+// Stria's own camera calibration).
+void captureHandEyeSet(CaptureContext& ctx, const HandEyeCapturePlan& plan,
+                       const Progress& progress);
+
 struct ScanPlan {
   std::string name = "scan_000";
   double from_volts = -5, to_volts = 5;

@@ -32,16 +32,19 @@ void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& t) {
     f << "T_flange_board" << flat(t.T_flange_board);
     f << "T_flange_tool" << flat(t.T_flange_tool);
     f << "T_cam_galvo" << flat(t.T_cam_galvo);
-    f << "camera_views"
-      << "[";
-    for (const auto& v : t.camera_views) {
-      f << "{";
-      writeYamlString(f, "name", v.name);
-      f << "T_cam_board" << flat(v.T_cam_board);
-      f << "T_base_flange" << flat(v.T_base_flange);
-      f << "}";
+    f << "T_tool_board" << flat(t.T_tool_board);
+    for (const auto& [key, views] : {std::pair{"camera_views", &t.camera_views},
+                                     std::pair{"handeye_views", &t.handeye_views}}) {
+      f << key << "[";
+      for (const auto& v : *views) {
+        f << "{";
+        writeYamlString(f, "name", v.name);
+        f << "T_cam_board" << flat(v.T_cam_board);
+        f << "T_base_flange" << flat(v.T_base_flange);
+        f << "}";
+      }
+      f << "]";
     }
-    f << "]";
     f << "galvo_poses"
       << "[";
     for (const auto& g : t.galvo_poses) {
@@ -87,11 +90,16 @@ GroundTruth readGroundTruth(const std::filesystem::path& file) {
   t.T_flange_board = getRowMajorPose(m, "T_flange_board");
   t.T_flange_tool = getRowMajorPose(m, "T_flange_tool");
   if (m.has("T_cam_galvo")) t.T_cam_galvo = getRowMajorPose(m, "T_cam_galvo");
+  if (m.has("T_tool_board")) t.T_tool_board = getRowMajorPose(m, "T_tool_board");
   int i = 0;
-  for (const auto& node : m.raw("camera_views")) {
-    const YamlMap v(node, file, "camera_views[" + std::to_string(i++) + "]");
-    t.camera_views.push_back({v.getString("name"), getRowMajorPose(v, "T_cam_board"),
-                              getRowMajorPose(v, "T_base_flange")});
+  for (const auto& [key, views] : {std::pair{"camera_views", &t.camera_views},
+                                   std::pair{"handeye_views", &t.handeye_views}}) {
+    i = 0;
+    for (const auto& node : m.raw(key)) {
+      const YamlMap v(node, file, std::string(key) + "[" + std::to_string(i++) + "]");
+      views->push_back({v.getString("name"), getRowMajorPose(v, "T_cam_board"),
+                        getRowMajorPose(v, "T_base_flange")});
+    }
   }
   i = 0;
   for (const auto& node : m.raw("galvo_poses")) {

@@ -38,8 +38,10 @@ struct GroundTruth {
   Pose T_base_cam = Pose::Identity();
   Pose T_flange_board = Pose::Identity();
   Pose T_flange_tool = Pose::Identity();
+  Pose T_tool_board = Pose::Identity();  // as on the mount drawing (without the mount error)
   Pose T_cam_galvo = Pose::Identity();
   std::vector<GroundTruthView> camera_views;
+  std::vector<GroundTruthView> handeye_views;
   std::vector<GroundTruthGalvoPose> galvo_poses;
   std::vector<GroundTruthScan> scans;
 };
