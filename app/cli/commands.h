@@ -27,5 +27,8 @@ int runScan(Args& args);
 int runBenchScan(Args& args);
 int runExportCamera(Args& args);
 int runImportCamera(Args& args);
+int runCalibrateHandEye(Args& args);
+int runLocate(Args& args);
+int runMove(Args& args);
 
 }  // namespace stria::cli

@@ -33,6 +33,23 @@ nlohmann::json cameraJson(const CameraModel& m) {
           {"dist", {m.dist.k1, m.dist.k2, m.dist.p1, m.dist.p2, m.dist.k3}}};
 }
 
+Eigen::Vector3d parseVec3(const std::string& text, const std::string& flag) {
+  Eigen::Vector3d v;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &v.x(), &v.y(), &v.z(), &tail) != 3 ||
+      !v.allFinite())
+    throw UsageError(flag + " must be x,y,z in mm (three numbers, commas, no spaces), got '" +
+                     text + "'");
+  return v;
+}
+
+nlohmann::json rowMajorJson(const Pose& T) {
+  const auto m = toRowMajor(T);
+  return nlohmann::json(std::vector<double>(m.begin(), m.end()));
+}
+
+nlohmann::json vec3Json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
 void printJson(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }
 
 }  // namespace stria::cli

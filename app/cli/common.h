@@ -6,6 +6,7 @@
 #include "app/cli/args.h"
 #include "core/camera/camera_model.h"
 #include "core/geometry/progress.h"
+#include "core/geometry/transform.h"
 #include "core/sim/rig.h"
 
 namespace stria::cli {
@@ -24,6 +25,12 @@ void checkUsage(const Options& options) {
     throw UsageError(e.what());
   }
 }
+
+// "x,y,z" (mm) from option `flag`; a malformed value is bad usage naming the flag.
+Eigen::Vector3d parseVec3(const std::string& text, const std::string& flag);
+// 16 numbers, row-major.
+nlohmann::json rowMajorJson(const Pose& T);
+nlohmann::json vec3Json(const Eigen::Vector3d& v);
 
 // Prints `j` on stdout, pretty, followed by a newline.
 void printJson(const nlohmann::json& j);

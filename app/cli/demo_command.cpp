@@ -5,7 +5,9 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "app/cli/demo_report.h"
 #include "core/ops/demo.h"
+#include "core/ops/error_budget.h"
 
 namespace stria::cli {
 namespace {
@@ -61,6 +63,8 @@ void printHuman(const ops::DemoResult& r, const sim::Rig& rig) {
         s.table.points, s.table.rms_to_plane_mm, s.table.point_rms_mm, s.table.flatness_mm);
     std::printf("  cloud: %s\n", s.cloud_file.c_str());
   }
+  if (r.handeye) printHandEyeAccuracy(*r.handeye);
+  if (r.positioning) printPositioning(*r.positioning);
 }
 
 }  // namespace
@@ -72,6 +76,10 @@ int runDemo(Args& args) {
   o.camera_views = static_cast<int>(args.integer("--views", 20));
   o.galvo_poses = static_cast<int>(args.integer("--galvo-poses", 4));
   o.scan_steps = static_cast<int>(args.integer("--scan-steps", 400));
+  o.handeye_poses = static_cast<int>(args.integer("--handeye-poses", 20));
+  o.positioning = !args.flag("--no-positioning");
+  o.cross_validate = !args.flag("--no-loo");
+  const bool budget = args.flag("--error-budget");
   if (auto m = args.value("--galvo-model"); m && *m != "auto") {
     o.galvo_choose_better = false;
     try {
@@ -86,6 +94,22 @@ int runDemo(Args& args) {
   o.work_dir = work ? std::filesystem::path(*work) : std::filesystem::path("(temporary)");
   checkUsage(o);
   if (!work) o.work_dir = makeWorkDir();
+  if (budget) {
+    if (!o.positioning || o.handeye_poses == 0 || o.galvo_poses == 0)
+      throw UsageError("demo: --error-budget needs the positioning experiments");
+    const ops::ErrorBudget b = ops::runErrorBudget(o, terminalProgress(json));
+    if (json) {
+      printJson({{"rig", o.rig.name},
+                 {"seed", o.seed},
+                 {"work", o.work_dir.string()},
+                 {"error_budget", errorBudgetJson(b)}});
+    } else {
+      std::printf("Stria demo error budget on the virtual rig '%s' (seed %llu), work %s\n",
+                  o.rig.name.c_str(), static_cast<unsigned long long>(o.seed), o.work_dir.c_str());
+      printErrorBudget(b);
+    }
+    return 0;
+  }
   const auto r = ops::runDemo(o, terminalProgress(json));
   if (!json) {
     printHuman(r, o.rig);
@@ -141,6 +165,8 @@ int runDemo(Args& args) {
                    {"point_error_rms_mm", s.table.point_rms_mm},
                    {"flatness_mm", s.table.flatness_mm}}}};
   }
+  if (r.handeye) j["handeye"] = handEyeAccuracyJson(*r.handeye);
+  if (r.positioning) addPositioningJson(*r.positioning, j);
   printJson(j);
   return 0;
 }

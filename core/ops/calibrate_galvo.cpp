@@ -12,6 +12,7 @@
 #include "core/io/calibration_file.h"
 #include "core/io/laser_capture.h"
 #include "core/io/session.h"
+#include "core/stripe/background.h"
 
 namespace stria::ops {
 namespace fs = std::filesystem;
@@ -117,16 +118,7 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
                                  "' differs in size or depth from " + index.laser_off);
       // The laser alone: the board's print and the ambient light cancel out (the laser-off
       // image scaled to the laser image's exposure).
-      cv::Mat laser;
-      if (index.laser_off_exposure == index.exposure) {
-        cv::subtract(on, off, laser);
-      } else {
-        cv::Mat on_f, off_f;
-        on.convertTo(on_f, CV_32F);
-        off.convertTo(off_f, CV_32F, index.exposure / index.laser_off_exposure);
-        cv::Mat diff = cv::max(on_f - off_f, 0.0);
-        diff.convertTo(laser, on.type());
-      }
+      const cv::Mat laser = subtractLaserOff(on, off, index.exposure, index.laser_off_exposure);
       const StripeResult sr = extractStripe(laser, stripe);
       auto& obs = by_voltage[index.voltages[i]];
       obs.voltage = index.voltages[i];

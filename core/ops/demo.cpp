@@ -40,6 +40,37 @@ double modelDifference(const CameraModel& truth, const CameraModel& est) {
   return worst;
 }
 
+// Hand-eye + tool from the session's handeye/ images (the camera as just calibrated), compared
+// with the truth.
+HandEyeAccuracy handEyeStep(const DemoResult& r, const sim::GroundTruth& truth,
+                            const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CalibrateHandEyeOptions h;
+  h.session = r.session_dir;
+  h.calib = h.out = r.calibration_file;
+  const CalibrateHandEyeResult hr = calibrateHandEye(h, progress);
+  HandEyeAccuracy a;
+  a.seconds = seconds(t0);
+  a.chosen = hr.method;
+  a.rms_reproj_px = hr.rms_reproj_px;
+  a.std_X = hr.refined.std_X;
+  a.std_Y = hr.refined.std_Y;
+  a.inconsistent_poses = hr.inconsistent_poses;
+  a.poses = hr.poses_used;
+  constexpr double kDeg = 180.0 / M_PI;
+  for (const auto& m : hr.methods)
+    a.methods.push_back({m.method, rotationDistance(m.solution.X, truth.T_base_cam) * kDeg,
+                         translationDistance(m.solution.X, truth.T_base_cam),
+                         rotationDistance(m.solution.Y, truth.T_flange_board) * kDeg,
+                         translationDistance(m.solution.Y, truth.T_flange_board), m.rms.rot_deg,
+                         m.rms.trans_mm});
+  if (hr.T_flange_tool) {
+    a.tool_trans_mm = translationDistance(*hr.T_flange_tool, truth.T_flange_tool);
+    a.tool_rot_deg = rotationDistance(*hr.T_flange_tool, truth.T_flange_tool) * kDeg;
+  }
+  return a;
+}
+
 }  // namespace
 
 DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
@@ -57,7 +88,11 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   sim.galvo_poses = o.galvo_poses;
   sim.galvo_voltages = o.galvo_voltages;
   sim.scan_steps = o.galvo_poses > 0 ? o.scan_steps : 0;
-  simulate(sim, scaledProgress(progress, 0.0, 0.5));
+  sim.handeye_poses = o.handeye_poses;
+  const bool experiments = o.positioning && o.handeye_poses > 0 && o.galvo_poses > 0;
+  // Shares of the progress bar: the experiments' scans take about as long as everything else.
+  const double e0 = experiments ? 0.55 : 1.0;
+  simulate(sim, scaledProgress(progress, 0.0, 0.5 * e0));
   r.simulate_seconds = seconds(t0);
 
   // Calibrate from what is on disk only: the images and the session's board description.
@@ -69,7 +104,7 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   cal.cross_validate = o.cross_validate;
   cal.out = r.calibration_file;
   const CalibrateCameraResult cr =
-      calibrateCameraFromImages(cal, scaledProgress(progress, 0.5, 0.75));
+      calibrateCameraFromImages(cal, scaledProgress(progress, 0.5 * e0, 0.75 * e0));
   r.calibrate_seconds = seconds(t0);
 
   // The accuracy report: compare with the truth the rig rendered.
@@ -85,6 +120,8 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   a.cy_error_px = a.estimated.cy - a.truth.cy;
   a.max_model_difference_px = modelDifference(a.truth, a.estimated);
   a.views_used = static_cast<int>(cr.used_files.size());
+  if (o.handeye_poses > 0)
+    r.handeye = handEyeStep(r, truth, scaledProgress(progress, 0.75 * e0, 0.8 * e0));
   if (o.galvo_poses == 0) return r;
 
   t0 = std::chrono::steady_clock::now();
@@ -94,7 +131,7 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   gal.model = o.galvo_model;
   gal.choose_better_model = o.galvo_choose_better;
   const CalibrateGalvoResult gr =
-      calibrateGalvoFromSession(gal, scaledProgress(progress, 0.75, 0.9));
+      calibrateGalvoFromSession(gal, scaledProgress(progress, 0.8 * e0, 0.9 * e0));
   GalvoAccuracy g;
   g.seconds = seconds(t0);
   g.model = toString(gr.calibration.model.type);
@@ -117,7 +154,7 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   sc.calib = r.calibration_file;
   sc.session = r.session_dir;
   sc.out = o.work_dir / "scan.ply";
-  const ScanResult sr = scanSession(sc, scaledProgress(progress, 0.9, 1.0));
+  const ScanResult sr = scanSession(sc, scaledProgress(progress, 0.9 * e0, e0));
   ScanAccuracy s;
   s.frames = sr.frames;
   s.points = sr.cloud.size();
@@ -127,6 +164,14 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   // Table points only: within 3 mm of the true table plane (the prism stands 40 mm tall).
   s.table = planeScanErrors(sr.cloud, tablePlaneInCamera(o.rig), 3.0);
   r.scan = s;
+  if (!experiments) return r;
+  PositioningOptions po;
+  po.rig = o.rig;
+  po.session = r.session_dir;
+  po.calib = r.calibration_file;
+  po.work_dir = o.work_dir;
+  po.seed = o.seed;
+  r.positioning = runPositioningExperiments(po, scaledProgress(progress, e0, 1.0));
   return r;
 }
 

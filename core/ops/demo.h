@@ -9,6 +9,8 @@
 #include "core/geometry/progress.h"
 #include "core/ops/accuracy.h"
 #include "core/ops/calibrate_camera.h"
+#include "core/ops/calibrate_handeye.h"
+#include "core/ops/positioning_experiments.h"
 #include "core/sim/rig.h"
 
 namespace stria::ops {
@@ -20,7 +22,9 @@ struct DemoOptions {
   bool cross_validate = true;  // leave-one-out RMS (20 extra solves)
   int galvo_poses = 4;         // 0 skips the galvo and scan steps
   int galvo_voltages = 11;
-  int scan_steps = 400;  // 0 skips the scan
+  int scan_steps = 400;     // 0 skips the scan
+  int handeye_poses = 20;   // 0 skips hand-eye and the positioning experiments
+  bool positioning = true;  // the paper's experiments (needs galvo, scan and hand-eye)
   GalvoModelType galvo_model = GalvoModelType::Paper;
   bool galvo_choose_better = true;  // keep the model with the lower held-out RMS
   std::filesystem::path work_dir;   // session and calibration go here; must be empty or absent
@@ -55,12 +59,33 @@ struct ScanAccuracy {
   std::filesystem::path cloud_file;
 };
 
+// Hand-eye and tool against the truth. X is T_base_cam: its truth is the true base, while the
+// calibration sees the base through the controller's nominal kinematics, so part of the
+// difference is the robot's kinematic error, not the solver's.
+struct HandEyeMethodAccuracy {
+  std::string method;
+  double X_rot_deg = 0, X_trans_mm = 0, Y_rot_deg = 0, Y_trans_mm = 0;
+  double rms_rot_deg = 0, rms_trans_mm = 0;  // its own residuals
+};
+struct HandEyeAccuracy {
+  std::vector<HandEyeMethodAccuracy> methods;  // linear, shah, li, refined
+  std::string chosen;
+  double rms_reproj_px = 0;
+  double tool_trans_mm = 0, tool_rot_deg = 0;  // T_flange_tool estimated vs true
+  handeye::PoseStd std_X, std_Y;
+  std::vector<std::string> inconsistent_poses;
+  int poses = 0;
+  double seconds = 0;
+};
+
 struct DemoResult {
   std::filesystem::path session_dir;
   std::filesystem::path calibration_file;
   CameraAccuracy camera;
   std::optional<GalvoAccuracy> galvo;
   std::optional<ScanAccuracy> scan;
+  std::optional<HandEyeAccuracy> handeye;
+  std::optional<PositioningReport> positioning;
   double simulate_seconds = 0, calibrate_seconds = 0;
 };
 

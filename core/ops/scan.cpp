@@ -9,6 +9,7 @@
 #include "core/io/laser_capture.h"
 #include "core/scan/cloud_io.h"
 #include "core/scan/scan_processor.h"
+#include "core/stripe/background.h"
 
 namespace stria::ops {
 namespace fs = std::filesystem;
@@ -35,10 +36,16 @@ ScanResult scanSession(const ScanOptions& o, const Progress& progress) {
   if (!calib.galvo)
     throw std::runtime_error("scan: '" + o.calib.string() +
                              "' has no galvo section; run `stria calibrate galvo` first");
-  if (o.frame == "base")
-    throw std::runtime_error("scan: '" + o.calib.string() +
-                             "' has no hand-eye section, so clouds can only be given in cam; "
-                             "hand-eye calibration is not available yet");
+  if (o.frame == "base" && !calib.handeye)
+    throw std::runtime_error(
+        "scan: '" + o.calib.string() +
+        "' has no hand-eye calibration (handeye section), so the cloud can only be given in "
+        "cam; "
+        "run `stria calibrate handeye` first");
+  if (o.frame == "base" && !calib.handeye->eyeToHand())
+    throw std::runtime_error(
+        "scan: --frame base needs an eye-to-hand calibration (with the "
+        "camera on the flange the base pose depends on the robot pose)");
   fs::path dir;
   if (o.scan_name.empty()) {
     const auto sweeps = listIndexedFolders(o.session / kScanDir, kScanIndexFile);
@@ -49,6 +56,15 @@ ScanResult scanSession(const ScanOptions& o, const Progress& progress) {
     dir = o.session / kScanDir / o.scan_name;
   }
   const LaserCaptureIndex index = readLaserCaptureIndex(dir / kScanIndexFile);
+  // A laser-off frame, when the sweep has one, is subtracted from every frame: object edges
+  // and ambient light then cannot pass for the stripe.
+  cv::Mat off;
+  if (!index.laser_off.empty()) {
+    off = cv::imread((dir / index.laser_off).string(), cv::IMREAD_UNCHANGED);
+    if (off.empty())
+      throw std::runtime_error("scan: laser-off frame '" + (dir / index.laser_off).string() +
+                               "' is not a readable image");
+  }
   std::vector<ScanFrame> frames;
   for (size_t i = 0; i < index.files.size(); ++i) {
     if (i % 20 == 0)
@@ -62,12 +78,19 @@ ScanResult scanSession(const ScanOptions& o, const Progress& progress) {
     if (image.cols != calib.camera->model.width || image.rows != calib.camera->model.height)
       throw std::runtime_error("scan: '" + file.string() +
                                "' does not match the calibrated camera size");
+    if (!off.empty()) {
+      if (off.size() != image.size() || off.type() != image.type())
+        throw std::runtime_error("scan: '" + file.string() + "' differs in size or depth from " +
+                                 "the laser-off frame " + index.laser_off);
+      image = subtractLaserOff(image, off, index.exposure, index.laser_off_exposure);
+    }
     frames.push_back({std::move(image), index.voltages[i]});
   }
   reportProgress(progress, 0.5, "extracting and triangulating");
   const auto start = std::chrono::steady_clock::now();
   ScanResult r;
   r.cloud = processScanFrames(frames, calib.camera->model, calib.galvo->model, o.stripe);
+  if (o.frame == "base") r.cloud = transformCloud(r.cloud, calib.handeye->X, "base");
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.frames = static_cast<int>(frames.size());
   r.frames_per_second = r.seconds > 0 ? r.frames / r.seconds : 0;

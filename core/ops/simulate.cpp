@@ -91,9 +91,9 @@ SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
   if (o.handeye_poses > 0) {
     sim::HandEyeCapturePlan plan;
     plan.poses = o.handeye_poses;
-    sim::captureHandEyeSet(ctx, plan,
-                           scaledProgress(progress, (w_cam + w_galvo) / total,
-                                          (w_cam + w_galvo + w_he) / total));
+    sim::captureHandEyeSet(
+        ctx, plan,
+        scaledProgress(progress, (w_cam + w_galvo) / total, (w_cam + w_galvo + w_he) / total));
     r.handeye_poses = o.handeye_poses;
   }
   if (o.scan_steps > 0) {
@@ -101,8 +101,7 @@ SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
     plan.from_volts = rig.galvo.voltage_min;
     plan.to_volts = rig.galvo.voltage_max;
     plan.steps = o.scan_steps;
-    sim::captureScan(ctx, plan,
-                     scaledProgress(progress, (w_cam + w_galvo + w_he) / total, 1.0));
+    sim::captureScan(ctx, plan, scaledProgress(progress, (w_cam + w_galvo + w_he) / total, 1.0));
     r.scan_frames = o.scan_steps;
   }
   sim::writeGroundTruth(o.out_dir / session_files::kGroundTruth, truth);

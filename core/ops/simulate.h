@@ -21,8 +21,8 @@ struct SimulateOptions {
   int galvo_poses = 4;    // 0 skips the galvo set
   int galvo_voltages = 11;
   int handeye_poses = 20;  // 0 skips the hand-eye set
-  int scan_steps = 400;  // 0 skips the scan
-  bool noise = true;     // false: no sensor noise, robot repeatability or galvo jitter (blur stays)
+  int scan_steps = 400;    // 0 skips the scan
+  bool noise = true;  // false: no sensor noise, robot repeatability or galvo jitter (blur stays)
   void check() const;
 };
 

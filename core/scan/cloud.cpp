@@ -26,4 +26,14 @@ std::vector<Eigen::Vector3d> OrganizedCloud::validPoints() const {
   return out;
 }
 
+OrganizedCloud transformCloud(const OrganizedCloud& cloud, const Eigen::Isometry3d& T_new_old,
+                              const std::string& new_frame) {
+  OrganizedCloud out = cloud;
+  out.frame = new_frame;
+  const Eigen::Isometry3f T = T_new_old.cast<float>();
+  for (size_t i = 0; i < out.xyz.size(); ++i)
+    if (out.valid(i)) out.xyz[i] = T * cloud.xyz[i];
+  return out;
+}
+
 }  // namespace stria

@@ -2,6 +2,7 @@
 // An organized point cloud: one row per scan frame (galvo voltage), one column per image line.
 // Invalid points are NaN, never dropped, so (row, col) always maps back to the frame and pixel.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <limits>
 #include <string>
 #include <vector>
@@ -24,6 +25,10 @@ struct OrganizedCloud {
   size_t validCount() const;
   std::vector<Eigen::Vector3d> validPoints() const;
 };
+
+// The same cloud with every valid point mapped by T_new_old into frame `new_frame`.
+OrganizedCloud transformCloud(const OrganizedCloud& cloud, const Eigen::Isometry3d& T_new_old,
+                              const std::string& new_frame);
 
 inline const Eigen::Vector3f kInvalidPoint =
     Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());

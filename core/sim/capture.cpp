@@ -211,6 +211,15 @@ void captureScan(CaptureContext& ctx, const ScanPlan& plan, const Progress& prog
   fs::create_directories(dir);
   LaserCaptureIndex index;
   index.exposure = plan.exposure;
+  if (plan.laser_off) {
+    // The background frame first, at the sweep's exposure, as the scan processing expects.
+    index.laser_off = "laser_off.png";
+    index.laser_off_exposure = plan.exposure;
+    writeImageAtomic(dir / index.laser_off,
+                     ctx.renderer.expose(prepared.baseRadiance(), ctx.seed * 99991 + 777777,
+                                         ctx.noise, plan.exposure));
+    writeLaserCaptureIndex(dir / kScanIndexFile, index);
+  }
   GroundTruthScan gt;
   gt.name = plan.name;
   for (int i = 0; i < plan.steps; ++i) {

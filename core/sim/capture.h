@@ -52,6 +52,7 @@ struct ScanPlan {
   double from_volts = -5, to_volts = 5;
   int steps = 400;
   double exposure = 0.5;
+  bool laser_off = true;  // also take a laser-off background frame (laser_off.png)
 };
 // scan/NAME/frame_NNNN.png + scan.yaml: a sweep over the rig's objects (the robot away).
 void captureScan(CaptureContext& ctx, const ScanPlan& plan, const Progress& progress);

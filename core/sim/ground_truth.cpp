@@ -92,8 +92,8 @@ GroundTruth readGroundTruth(const std::filesystem::path& file) {
   if (m.has("T_cam_galvo")) t.T_cam_galvo = getRowMajorPose(m, "T_cam_galvo");
   if (m.has("T_tool_board")) t.T_tool_board = getRowMajorPose(m, "T_tool_board");
   int i = 0;
-  for (const auto& [key, views] : {std::pair{"camera_views", &t.camera_views},
-                                   std::pair{"handeye_views", &t.handeye_views}}) {
+  for (const auto& [key, views] :
+       {std::pair{"camera_views", &t.camera_views}, std::pair{"handeye_views", &t.handeye_views}}) {
     i = 0;
     for (const auto& node : m.raw(key)) {
       const YamlMap v(node, file, std::string(key) + "[" + std::to_string(i++) + "]");

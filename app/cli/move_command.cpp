@@ -1,0 +1,74 @@
+#include <cmath>
+#include <cstdio>
+
+#include "app/cli/commands.h"
+#include "app/cli/common.h"
+#include "core/ops/move.h"
+#include "core/sim/robot_sim.h"
+
+namespace stria::cli {
+
+int runMove(Args& args) {
+  ops::MoveOptions o;
+  o.calib = args.required("--calib");
+  if (auto v = args.value("--target")) o.target_file = *v;
+  if (auto v = args.value("--vertex")) o.vertex = parseVec3(*v, "--vertex");
+  if (auto v = args.value("--frame")) o.vertex_frame = *v;
+  const std::string orientation = args.required("--orientation");
+  try {
+    o.orientation = ApproachOrientation::parse(orientation);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("move: --orientation: ") + e.what());
+  }
+  const auto robot_name = args.value("--robot");
+  if (robot_name && *robot_name != "virtual")
+    throw UsageError("move: --robot must be 'virtual' (real robots come with the devices)");
+  const sim::Rig rig = rigOption(args);
+  const bool dry_run = args.flag("--dry-run") || !robot_name;
+  const bool json = args.flag("--json");
+  args.finish();
+  // The controller's own (nominal) kinematics, and where the arm is now.
+  o.robot = rig.robot.nominal;
+  o.current_joints = rig.robot.home_joints;
+  checkUsage(o);
+  const RotationConvention conv = parseRotationConvention(rig.robot.convention);
+  const ops::MovePlan plan = ops::planMove(o);
+  std::optional<sim::RobotState> moved;
+  if (!dry_run) {
+    sim::RobotSim robot(rig.robot, 1);
+    moved = robot.moveTo(plan.T_base_flange);
+    if (!moved) throw std::runtime_error("move: the virtual robot refused the pose");
+  }
+  std::vector<double> joints_deg;
+  for (Eigen::Index i = 0; i < plan.joints.size(); ++i)
+    joints_deg.push_back(plan.joints[i] * 180 / M_PI);
+  if (json) {
+    nlohmann::json j;
+    j["T_base_flange"] = rowMajorJson(plan.T_base_flange);
+    j["flange_pose"] = {{"convention", rig.robot.convention},
+                        {"values", poseValues(plan.T_base_flange, conv)}};
+    j["T_base_tool"] = rowMajorJson(plan.T_base_tool);
+    j["target_base_mm"] = vec3Json(plan.T_base_target.translation());
+    j["joints_deg"] = joints_deg;
+    j["orientation"] = o.orientation.toString();
+    j["executed"] = moved.has_value();
+    if (moved) j["reported_T_base_flange"] = rowMajorJson(moved->T_base_flange_reported);
+    printJson(j);
+    return 0;
+  }
+  const Eigen::Vector3d t = plan.T_base_target.translation();
+  std::printf("target in base: (%.3f, %.3f, %.3f) mm, orientation %s\n", t.x(), t.y(), t.z(),
+              o.orientation.toString().c_str());
+  std::printf("flange pose:    %s\n", formatPose(plan.T_base_flange, conv).c_str());
+  std::printf("joints (deg):  ");
+  for (double q : joints_deg) std::printf(" %9.4f", q);
+  std::printf("\n");
+  if (moved)
+    std::printf("virtual robot moved; controller reports %s\n",
+                formatPose(moved->T_base_flange_reported, conv).c_str());
+  else
+    std::printf("%s: nothing moved\n", robot_name ? "--dry-run" : "no --robot given");
+  return 0;
+}
+
+}  // namespace stria::cli

@@ -1,0 +1,72 @@
+#include "core/ops/locate.h"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "core/io/calibration_file.h"
+#include "core/io/target_file.h"
+#include "core/scan/cloud_io.h"
+
+namespace stria::ops {
+namespace fs = std::filesystem;
+
+void LocateOptions::check() const {
+  if (cloud.empty()) throw std::invalid_argument("locate: --cloud is required");
+  if (!fs::exists(cloud))
+    throw std::invalid_argument("locate: cloud '" + cloud.string() + "' does not exist");
+  if (!calib.empty() && !fs::exists(calib))
+    throw std::invalid_argument("locate: --calib '" + calib.string() + "' does not exist");
+  if (target != "prism" && target != "point")
+    throw std::invalid_argument("locate: --target must be prism or point (got '" + target + "')");
+  if (target == "point" && !point)
+    throw std::invalid_argument(
+        "locate: --target point needs --point x,y,z (in the cloud's frame)");
+  if (!(radius_mm > 0)) throw std::invalid_argument("locate: --radius must be > 0");
+  prism.check();
+}
+
+LocateResult locateTarget(const LocateOptions& o, const Progress& progress) {
+  o.check();
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<Pose> T_base_cam;
+  if (!o.calib.empty()) {
+    const RigCalibration calib = readCalibration(o.calib);
+    if (calib.handeye && calib.handeye->eyeToHand()) T_base_cam = calib.handeye->X;
+  }
+  reportProgress(progress, 0.0, "reading " + o.cloud.filename().string());
+  const OrganizedCloud cloud = readCloud(o.cloud);
+  LocateResult r;
+  r.target = o.target;
+  r.cloud_frame = cloud.frame;
+  if (cloud.frame != "cam" && cloud.frame != "base")
+    throw std::runtime_error("locate: '" + o.cloud.string() + "' is in frame '" + cloud.frame +
+                             "'; expected cam or base");
+  if (cloud.frame == "base" && !T_base_cam)
+    throw std::runtime_error("locate: '" + o.cloud.string() +
+                             "' is in the base frame; give --calib with a hand-eye (eye-to-hand) "
+                             "calibration to relate it to the camera");
+  // The cloud's frame in cam.
+  const Pose T_cam_cloud = cloud.frame == "cam" ? Pose::Identity() : T_base_cam->inverse();
+  const std::vector<Eigen::Vector3d> points = cloud.validPoints();
+  Pose T_cloud_target = Pose::Identity();
+  if (o.target == "prism") {
+    r.prism = locatePrism(points, o.prism, scaledProgress(progress, 0.1, 0.95));
+    T_cloud_target = r.prism->T_frame_target;
+    r.warnings = r.prism->warnings;
+  } else {
+    const Eigen::Vector3d camera_centre = T_cam_cloud.inverse().translation();
+    r.picked = pickedPointTarget(points, *o.point, camera_centre, o.radius_mm);
+    T_cloud_target = r.picked->T_frame_target;
+  }
+  r.T_cam_target = T_cam_cloud * T_cloud_target;
+  if (T_base_cam)
+    r.T_base_target = *T_base_cam * r.T_cam_target;
+  else
+    r.warnings.push_back("no hand-eye calibration: the target is known in the camera frame only");
+  if (!o.out.empty()) writeTarget(o.out, {o.target, r.T_cam_target, r.T_base_target});
+  reportProgress(progress, 1.0, "done");
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+}  // namespace stria::ops
