@@ -28,11 +28,11 @@ struct Placement {
   double x, y, yaw_deg;
 };
 // Three placements near the field centre (750, 0) and three near its edge, as in the paper's
-// Fig. 4. The yaw (20-50 deg) turns the slanted faces so that both catch the laser (the galvo
-// sits on the camera's +x side; at yaw ~35 deg they are lit equally) and keeps an end face
-// towards the camera.
-const Placement kPositions[] = {{750, 0, 35},   {715, 35, 20},   {790, -30, 50},
-                                {590, 115, 30}, {905, -105, 45}, {885, 125, 25}};
+// Fig. 4. Each yaw is chosen so that the laser (from the galvo on the camera's +x side) and the
+// camera both see the two slanted faces and the camera's end face at least ~70 deg off grazing,
+// as an engineer would set the part down for a test.
+const Placement kPositions[] = {{750, 0, 15},   {715, 35, 25},  {790, -30, 5},
+                                {590, 115, 35}, {905, -105, 0}, {885, 125, 10}};
 // Flange orientations (KUKA A B C, degrees): the tool points down (C = 180) turned about the
 // vertical for the positions, tilted up to ~20 deg about varied axes for the angles.
 const double kPositionAbc[][3] = {{0, 0, 180},   {15, 3, 178},  {-20, -4, 177},
@@ -140,7 +140,7 @@ PositioningReport runPositioningExperiments(const PositioningOptions& o, const P
     // k < placements: multi-position case k; k == placements: the multi-angle placement
     // (near the field centre, turned differently from case 1).
     const bool angles = k == placements;
-    const Placement p = angles ? Placement{735, 15, 40} : kPositions[k];
+    const Placement p = angles ? Placement{735, 15, 20} : kPositions[k];
     const std::string name = angles ? "case_angles" : viewName("case", k + 1);
     const double f0 = static_cast<double>(k) / (placements + 1);
     const double f1 = static_cast<double>(k + 1) / (placements + 1);

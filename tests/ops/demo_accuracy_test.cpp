@@ -15,6 +15,7 @@ TEST(DemoAccuracy, CameraOnPaperRigWithDefaultNoise) {
   o.rig = sim::builtinPaperRig();
   o.camera_views = 20;
   o.seed = 1;
+  o.handeye_poses = 0;  // positioning_accuracy_test.cpp runs the rest of the pipeline
   o.work_dir = tmp / "demo";
   const DemoResult r = runDemo(o);
   const CameraAccuracy& a = r.camera;
@@ -40,6 +41,8 @@ TEST(DemoAccuracy, SeveralSeedsStayWithinTargets) {
     o.rig = sim::builtinPaperRig();
     o.seed = seed;
     o.cross_validate = false;
+    o.galvo_poses = 0;  // the camera only
+    o.handeye_poses = 0;
     o.work_dir = tmp / "demo";
     const CameraAccuracy a = runDemo(o).camera;
     std::printf("seed %llu: fx %+.4f%% cx %+.3f cy %+.3f px\n",

@@ -1,0 +1,169 @@
+// The reported standard deviations agree with the actual scatter: over 30 trials the errors of X
+// and Y divided by their reported std have an RMS between 0.5 and 2 (1 when the std is right).
+// Also the pair refinement's estimated sigmas against the simulated noise, and its options.
+#include <gtest/gtest.h>
+
+#include <opencv2/calib3d.hpp>
+#include <random>
+
+#include "core/handeye/linear_solver.h"
+#include "core/handeye/refine_images.h"
+#include "core/handeye/refine_pairs.h"
+#include "tests/handeye/handeye_synth.h"
+
+namespace stria::handeye {
+namespace {
+
+using test::expectThrowWith;
+using test::kDeg;
+
+// Sum of squared normalized errors of one pose (3 rotation and 3 translation components).
+struct Normalized {
+  double rot_sq = 0, trans_sq = 0;
+  int n = 0;
+  void add(const Pose& est, const Pose& truth, const PoseStd& std) {
+    // est = (Exp(d_rot) R_true, t_true + d_trans): the documented perturbation.
+    const Eigen::Vector3d d_rot = logRotation(est.linear() * truth.linear().transpose());
+    const Eigen::Vector3d d_trans = est.translation() - truth.translation();
+    for (int k = 0; k < 3; ++k) {
+      rot_sq += std::pow(d_rot[k] / (std.rot_deg[k] * kDeg), 2);
+      trans_sq += std::pow(d_trans[k] / std.trans_mm[k], 2);
+      ++n;
+    }
+  }
+  double rotRms() const { return std::sqrt(rot_sq / n); }
+  double transRms() const { return std::sqrt(trans_sq / n); }
+};
+
+void expectConsistent(const Normalized& x, const Normalized& y, const char* what) {
+  std::printf("[ %-13s ] error / std RMS over 30 trials: X rot %.2f trans %.2f, Y rot %.2f "
+              "trans %.2f\n",
+              what, x.rotRms(), x.transRms(), y.rotRms(), y.transRms());
+  for (double v : {x.rotRms(), x.transRms(), y.rotRms(), y.transRms()}) {
+    EXPECT_GT(v, 0.5) << what;
+    EXPECT_LT(v, 2.0) << what;
+  }
+}
+
+TEST(Covariance, PairRefinementStdMatchesTheScatter) {
+  std::mt19937 rng(1);
+  Normalized nx, ny;
+  double rot_sum = 0, trans_sum = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const test::Rig rig = test::randomRig(rng, 15);
+    std::vector<Pose> A, B;
+    for (size_t i = 0; i < rig.A.size(); ++i) {
+      A.push_back(test::addNoise(rng, rig.A[i], 0.05 * kDeg, 0.5));
+      B.push_back(test::addNoise(rng, rig.B[i], 0.02 * kDeg, 0.2));
+    }
+    const Problem p = makeProblem(Setup::EyeToHand, test::pairsOf(A, B, Setup::EyeToHand));
+    const Refined r = refineWithPairs(p, solveLinear(p));
+    nx.add(r.solution.X, rig.X, r.std_X);
+    ny.add(r.solution.Y, rig.Y, r.std_Y);
+    const NoiseSigmas& s = r.sigmas_used;
+    rot_sum += std::hypot(s.rot_A_rad, s.rot_B_rad) / 30;
+    trans_sum += std::hypot(s.trans_A_mm, s.trans_B_mm) / 30;
+    EXPECT_GT(r.sigma_rounds, 0);
+    EXPECT_TRUE(r.covariance.isApprox(r.covariance.transpose(), 1e-9));
+  }
+  expectConsistent(nx, ny, "refine-pairs");
+  // The combined (A and B) noise of each kind is what the data determine.
+  std::printf("[ refine-pairs  ] mean estimated combined sigma: %.4f deg (simulated %.4f), "
+              "%.3f mm (simulated %.3f)\n",
+              rot_sum / kDeg, std::hypot(0.05, 0.02), trans_sum, std::hypot(0.5, 0.2));
+  EXPECT_NEAR(rot_sum / kDeg, std::hypot(0.05, 0.02), 0.2 * std::hypot(0.05, 0.02));
+  EXPECT_NEAR(trans_sum, std::hypot(0.5, 0.2), 0.2 * std::hypot(0.5, 0.2));
+}
+
+TEST(Covariance, GivenSigmasAreUsedAsGiven) {
+  std::mt19937 rng(2);
+  const test::Rig rig = test::randomRig(rng, 10);
+  std::vector<Pose> A, B;
+  for (size_t i = 0; i < rig.A.size(); ++i) {
+    A.push_back(test::addNoise(rng, rig.A[i], 0.05 * kDeg, 0.5));
+    B.push_back(test::addNoise(rng, rig.B[i], 0.02 * kDeg, 0.2));
+  }
+  const Problem p = test::problemOf(A, B);
+  PairRefineOptions o;
+  o.sigmas = NoiseSigmas{0.05 * kDeg, 0.5, 0.02 * kDeg, 0.2};
+  const Refined r = refineWithPairs(p, solveLinear(p), o);
+  EXPECT_EQ(r.sigma_rounds, 0);
+  EXPECT_EQ(r.sigmas_used.trans_A_mm, 0.5);
+  // Twice the sigmas: twice the std.
+  PairRefineOptions o2 = o;
+  o2.sigmas = NoiseSigmas{0.1 * kDeg, 1.0, 0.04 * kDeg, 0.4};
+  const Refined r2 = refineWithPairs(p, solveLinear(p), o2);
+  EXPECT_NEAR(r2.std_X.trans_mm.x(), 2 * r.std_X.trans_mm.x(), 1e-6 * r.std_X.trans_mm.x());
+  EXPECT_LT(translationDistance(r2.solution.X, r.solution.X), 1e-6);
+}
+
+TEST(PairRefineOptions, BadFieldsAreNamed) {
+  PairRefineOptions o;
+  o.sigmas = NoiseSigmas{0.001, -1, 0.001, 0.1};
+  expectThrowWith<std::invalid_argument>([&] { o.check(); }, "sigmas.trans_A_mm must be positive");
+  o = {};
+  o.robust_scale = 0;
+  expectThrowWith<std::invalid_argument>([&] { o.check(); }, "robust_scale");
+}
+
+TEST(PairRefinement, RobustLossResistsOneWrongPose) {
+  std::mt19937 rng(3);
+  const test::Rig rig = test::randomRig(rng, 15);
+  std::vector<Pose> A, B;
+  for (size_t i = 0; i < rig.A.size(); ++i) {
+    A.push_back(test::addNoise(rng, rig.A[i], 0.05 * kDeg, 0.5));
+    B.push_back(test::addNoise(rng, rig.B[i], 0.02 * kDeg, 0.2));
+  }
+  const Problem clean = test::problemOf(A, B);
+  Problem bad = clean;
+  bad.B[6].translation() += Eigen::Vector3d(15, -10, 5);
+  PairRefineOptions robust;
+  robust.robust = true;
+  const double e_clean = translationDistance(refineWithPairs(clean, solveLinear(clean)).solution.X, rig.X);
+  const double e_plain = translationDistance(refineWithPairs(bad, solveLinear(bad)).solution.X, rig.X);
+  const double e_robust =
+      translationDistance(refineWithPairs(bad, solveLinear(bad), robust).solution.X, rig.X);
+  std::printf("[ robust pairs  ] X trans error clean %.3f mm, one pose 19 mm off: plain %.3f mm, "
+              "robust %.3f mm\n",
+              e_clean, e_plain, e_robust);
+  EXPECT_GT(e_plain, 2 * e_clean);
+  EXPECT_LT(e_robust, 0.6 * e_plain);
+}
+
+// ---- Images ----
+
+Pose solvePnP(const CameraModel& cam, const BoardObservation& o) {
+  std::vector<cv::Point3d> obj;
+  std::vector<cv::Point2d> img;
+  for (size_t k = 0; k < o.pixels.size(); ++k) {
+    obj.emplace_back(o.object_mm[k].x(), o.object_mm[k].y(), o.object_mm[k].z());
+    img.emplace_back(o.pixels[k].x(), o.pixels[k].y());
+  }
+  cv::Mat rvec, tvec;
+  cv::solvePnP(obj, img, cam.cameraMatrix(), cam.distCoeffs(), rvec, tvec);
+  return test::makePose({rvec.at<double>(0), rvec.at<double>(1), rvec.at<double>(2)},
+                        {tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2)});
+}
+
+TEST(Covariance, ImageRefinementStdMatchesTheScatter) {
+  std::mt19937 rng(4);
+  const CameraModel cam = test::testCamera();
+  Normalized nx, ny;
+  for (int trial = 0; trial < 30; ++trial) {
+    const test::Rig rig = test::randomRig(rng, 12);
+    std::vector<BoardObservation> views;
+    std::vector<Pose> A;
+    for (const auto& T : rig.A) {
+      views.push_back(test::observe(rng, cam, T, 0.2));
+      A.push_back(solvePnP(cam, views.back()));
+    }
+    const Problem p = makeProblem(Setup::EyeToHand, test::pairsOf(A, rig.B, Setup::EyeToHand));
+    const Refined r = refineWithImages(p, views, cam, solveLinear(p));
+    nx.add(r.solution.X, rig.X, r.std_X);
+    ny.add(r.solution.Y, rig.Y, r.std_Y);
+  }
+  expectConsistent(nx, ny, "refine-images");
+}
+
+}  // namespace
+}  // namespace stria::handeye
