@@ -26,17 +26,17 @@ namespace stria::handeye {
 struct ConsistencyOptions {
   double angle_floor_deg = 0.05;
   double pitch_floor_mm = 0.5;
-  double k_sigma = 4;             // tolerance in robust sigmas
-  double small_angle_deg = 2;     // below: compare translation lengths instead of pitches
-  double min_bad_share = 0.5;     // a pose is named when this share of its pairs is inconsistent
-  void check() const;             // throws std::invalid_argument naming the bad field
+  double k_sigma = 4;          // tolerance in robust sigmas
+  double small_angle_deg = 2;  // below: compare translation lengths instead of pitches
+  double min_bad_share = 0.5;  // a pose is named when this share of its pairs is inconsistent
+  void check() const;          // throws std::invalid_argument naming the bad field
 };
 
 struct PairCheck {
-  int i = 0, j = 0;               // station indices, i < j
-  double angle_diff_deg = 0;      // angle(A_i^-1 A_j) - angle(B_i^-1 B_j)
-  double pitch_diff_mm = 0;       // pitch difference (or translation length difference)
-  double pitch_tol_mm = 0;        // this pair's pitch tolerance
+  int i = 0, j = 0;           // station indices, i < j
+  double angle_diff_deg = 0;  // angle(A_i^-1 A_j) - angle(B_i^-1 B_j)
+  double pitch_diff_mm = 0;   // pitch difference (or translation length difference)
+  double pitch_tol_mm = 0;    // this pair's pitch tolerance
   bool consistent = true;
 };
 
@@ -44,7 +44,7 @@ struct ConsistencyReport {
   std::vector<PairCheck> pairs;                 // all i < j
   std::vector<std::string> inconsistent_poses;  // names of the offending poses
   double angle_tol_deg = 0;
-  double pitch_tol_mm = 0;                      // median of the pairs' pitch tolerances
+  double pitch_tol_mm = 0;  // median of the pairs' pitch tolerances
 };
 
 // Throws std::invalid_argument for a malformed problem or options.

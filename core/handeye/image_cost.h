@@ -34,8 +34,8 @@ struct ReprojectionCost {
     perturbedT(X0, x, &Rx, &tx);
     perturbedT(Y0, y, &Ry, &ty);
     // p_cam = Rx^T (B (Y p) - tx)
-    const Vec3<T> p_base = B.linear().cast<T>() * (Ry * object_mm.cast<T>() + ty) +
-                           B.translation().cast<T>();
+    const Vec3<T> p_base =
+        B.linear().cast<T>() * (Ry * object_mm.cast<T>() + ty) + B.translation().cast<T>();
     const Vec3<T> p_cam = Rx.transpose() * (p_base - tx);
     if (!(p_cam[2] > 0.0)) return false;  // behind the camera
     T uv[2];

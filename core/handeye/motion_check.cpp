@@ -68,9 +68,10 @@ MotionStats motionStats(const Problem& p, const MotionCheckOptions& o) {
 void checkMotion(const Problem& p, const MotionCheckOptions& o) {
   o.check();
   if (p.A.size() < 3 || p.B.size() < 3)
-    throw HandEyeMotionError("hand-eye motion: " + std::to_string(std::min(p.A.size(), p.B.size())) +
-                             " pose pairs are too few: capture at least 3 (better 10-20) robot "
-                             "poses with the board in view");
+    throw HandEyeMotionError(
+        "hand-eye motion: " + std::to_string(std::min(p.A.size(), p.B.size())) +
+        " pose pairs are too few: capture at least 3 (better 10-20) robot "
+        "poses with the board in view");
   checkProblem(p);
   const char* who[] = {"camera (board poses)", "robot (flange poses)"};
   const std::vector<Pose>* poses[] = {&p.A, &p.B};

@@ -17,9 +17,7 @@ cv::Mat toCv(const Eigen::Matrix3d& R) {
   return m;
 }
 
-cv::Mat toCv(const Eigen::Vector3d& t) {
-  return (cv::Mat_<double>(3, 1) << t.x(), t.y(), t.z());
-}
+cv::Mat toCv(const Eigen::Vector3d& t) { return (cv::Mat_<double>(3, 1) << t.x(), t.y(), t.z()); }
 
 Pose fromCv(const cv::Mat& R, const cv::Mat& t) {
   cv::Mat R64, t64;
@@ -30,8 +28,8 @@ Pose fromCv(const cv::Mat& R, const cv::Mat& t) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) M(r, c) = R64.at<double>(r, c);
   T.linear() = orthonormalize(M);
-  T.translation() = Eigen::Vector3d(t64.at<double>(0), t64.at<double>(1), t64.at<double>(2)) /
-                    kMetresPerMm;
+  T.translation() =
+      Eigen::Vector3d(t64.at<double>(0), t64.at<double>(1), t64.at<double>(2)) / kMetresPerMm;
   return T;
 }
 
@@ -53,11 +51,11 @@ Solution solveOpenCv(const Problem& p, OpenCvMethod method) {
   }
   cv::Mat R_base2world, t_base2world, R_gripper2cam, t_gripper2cam;
   try {
-    cv::calibrateRobotWorldHandEye(
-        R_world2cam, t_world2cam, R_base2gripper, t_base2gripper, R_base2world, t_base2world,
-        R_gripper2cam, t_gripper2cam,
-        method == OpenCvMethod::Shah ? cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH
-                                     : cv::CALIB_ROBOT_WORLD_HAND_EYE_LI);
+    cv::calibrateRobotWorldHandEye(R_world2cam, t_world2cam, R_base2gripper, t_base2gripper,
+                                   R_base2world, t_base2world, R_gripper2cam, t_gripper2cam,
+                                   method == OpenCvMethod::Shah
+                                       ? cv::CALIB_ROBOT_WORLD_HAND_EYE_SHAH
+                                       : cv::CALIB_ROBOT_WORLD_HAND_EYE_LI);
   } catch (const cv::Exception& e) {
     throw std::runtime_error("OpenCV hand-eye solver (" + openCvMethodName(method) +
                              ") failed: " + e.what());

@@ -80,8 +80,8 @@ Problem makeProblem(Setup setup, const std::vector<PosePair>& pairs) {
 
 void checkProblem(const Problem& p) {
   if (p.A.size() != p.B.size() || p.names.size() != p.A.size())
-    throw std::invalid_argument("hand-eye problem: " + std::to_string(p.names.size()) +
-                                " names, " + std::to_string(p.A.size()) + " A poses and " +
+    throw std::invalid_argument("hand-eye problem: " + std::to_string(p.names.size()) + " names, " +
+                                std::to_string(p.A.size()) + " A poses and " +
                                 std::to_string(p.B.size()) + " B poses (must be equal)");
   if (p.A.size() < 3)
     throw std::invalid_argument("hand-eye calibration needs at least 3 pose pairs (got " +

@@ -3,7 +3,8 @@
 // - eye-to-hand (board on the flange, camera fixed): A_i = T_cam_board_i, B_i = T_base_flange_i,
 //   X = T_base_cam, Y = T_flange_board (the paper's Eq. 6);
 // - eye-in-hand (camera on the flange, board fixed): T_base_flange_i * X * A_i = Y with
-//   X = T_flange_cam, Y = T_base_board, i.e. the canonical form with B_i = inverse(T_base_flange_i).
+//   X = T_flange_cam, Y = T_base_board, i.e. the canonical form with B_i =
+//   inverse(T_base_flange_i).
 // Every solver and check in core/handeye works on this form only.
 #include <string>
 #include <vector>

@@ -23,8 +23,8 @@ void checkObservations(const Problem& p, const std::vector<BoardObservation>& ob
                                 " board observations for " + std::to_string(p.A.size()) +
                                 " pose pairs (need one per pair, in the same order)");
   for (size_t i = 0; i < obs.size(); ++i) {
-    const std::string view = "hand-eye image refinement: view " + std::to_string(i) + " ('" +
-                             p.names[i] + "')";
+    const std::string view =
+        "hand-eye image refinement: view " + std::to_string(i) + " ('" + p.names[i] + "')";
     if (obs[i].object_mm.size() != obs[i].pixels.size())
       throw std::invalid_argument(view + " has " + std::to_string(obs[i].object_mm.size()) +
                                   " board points but " + std::to_string(obs[i].pixels.size()) +
@@ -50,17 +50,17 @@ using Keep = std::vector<std::vector<bool>>;  // per view, per corner: used in t
 
 // Adds the kept corners' residuals around (X0, Y0) to `problem`; returns the residual count.
 int addResiduals(ceres::Problem* problem, const Problem& p,
-                 const std::vector<BoardObservation>& obs, const Keep& keep,
-                 const CameraModel& cam, const Pose& X0, const Pose& Y0,
-                 const ImageRefineOptions& o, double* x, double* y) {
+                 const std::vector<BoardObservation>& obs, const Keep& keep, const CameraModel& cam,
+                 const Pose& X0, const Pose& Y0, const ImageRefineOptions& o, double* x,
+                 double* y) {
   int m = 0;
   for (size_t i = 0; i < obs.size(); ++i)
     for (size_t k = 0; k < obs[i].pixels.size(); ++k) {
       if (!keep[i][k]) continue;
-      auto* cost = new ReprojectionCost{&cam, X0, Y0, p.B[i], obs[i].object_mm[k], obs[i].pixels[k]};
-      problem->AddResidualBlock(
-          new ceres::AutoDiffCostFunction<ReprojectionCost, 2, 6, 6>(cost),
-          o.robust ? new ceres::HuberLoss(o.huber_px) : nullptr, x, y);
+      auto* cost =
+          new ReprojectionCost{&cam, X0, Y0, p.B[i], obs[i].object_mm[k], obs[i].pixels[k]};
+      problem->AddResidualBlock(new ceres::AutoDiffCostFunction<ReprojectionCost, 2, 6, 6>(cost),
+                                o.robust ? new ceres::HuberLoss(o.huber_px) : nullptr, x, y);
       m += 2;
     }
   return m;
@@ -132,8 +132,7 @@ Refined refineWithImages(const Problem& p, const std::vector<BoardObservation>& 
     ceres::Solver::Summary summary;
     ceres::Solve(solverOptions(o.max_iterations), &problem, &summary);
     if (!summary.IsSolutionUsable())
-      throw std::runtime_error("hand-eye image refinement: the solver failed: " +
-                               summary.message);
+      throw std::runtime_error("hand-eye image refinement: the solver failed: " + summary.message);
     out.iterations += static_cast<int>(summary.iterations.size());
     X = perturbed(X, Eigen::Map<const Vec6>(x.data()));
     Y = perturbed(Y, Eigen::Map<const Vec6>(y.data()));

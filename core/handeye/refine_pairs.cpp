@@ -57,8 +57,14 @@ std::unique_ptr<Built> build(const Problem& p, const State& s, const std::array<
     // squared norm, so its threshold in sigmas is robust_scale.
     const NoiseOn a_model = o.camera_noise;
     const NoiseOn b_model = canonicalRobotNoise(p.setup, o.robot_noise);
-    ACost a{s.X,     s.Y,     modelFrame(p.A[i], a_model), modelFrame(p.B[i], b_model),
-            a_model, b_model, 1 / sig[kARot],              1 / sig[kATrans]};
+    ACost a{s.X,
+            s.Y,
+            modelFrame(p.A[i], a_model),
+            modelFrame(p.B[i], b_model),
+            a_model,
+            b_model,
+            1 / sig[kARot],
+            1 / sig[kATrans]};
     BPriorCost bp{1 / sig[kBRot], 1 / sig[kBTrans]};
     ceres::LossFunction* la = o.robust ? new ceres::HuberLoss(o.robust_scale) : nullptr;
     ceres::LossFunction* lb = o.robust ? new ceres::HuberLoss(o.robust_scale) : nullptr;
@@ -87,8 +93,7 @@ SolveStats solve(Built& built, const PairRefineOptions& o) {
   ceres::Solver::Summary summary;
   ceres::Solve(so, &built.problem, &summary);
   if (!summary.IsSolutionUsable())
-    throw std::runtime_error("hand-eye pair refinement: the solver failed: " +
-                             summary.message);
+    throw std::runtime_error("hand-eye pair refinement: the solver failed: " + summary.message);
   return {static_cast<int>(summary.iterations.size()), summary.final_cost};
 }
 
@@ -99,7 +104,9 @@ void absorb(const Built& built, State* s) {
   for (size_t i = 0; i < s->b.size(); ++i) s->b[i] = Eigen::Map<const Vec6>(built.b[i].data());
 }
 
-// One Foerstner variance-component update; returns the largest relative change of a sigma.
+// One Foerstner variance-component update; returns the largest relative change of the combined
+// (A and B, root-sum-square) rotation and translation sigmas: the well-determined quantities
+// (the split between A and B of one kind moves only slowly along a flat likelihood ridge).
 double updateSigmas(Built& built, std::array<double, 4>* sig) {
   double cost = 0;
   std::vector<double> r;
@@ -114,12 +121,11 @@ double updateSigmas(Built& built, std::array<double, 4>* sig) {
       qr.householderQ() * Eigen::MatrixXd::Identity(crs.num_rows, rank);  // thin Q
   std::array<double, 4> ss{}, red{};
   for (int row = 0; row < crs.num_rows; ++row) {
-    const int g = (row / 6) % 2 == 0 ? (row % 6 < 3 ? kARot : kATrans)
-                                     : (row % 6 < 3 ? kBRot : kBTrans);
+    const int g =
+        (row / 6) % 2 == 0 ? (row % 6 < 3 ? kARot : kATrans) : (row % 6 < 3 ? kBRot : kBTrans);
     ss[g] += r[row] * r[row];
     red[g] += 1 - Q.row(row).squaredNorm();
   }
-  double change = 0;
   std::array<double, 4> next = *sig;
   for (int g = 0; g < 4; ++g) {
     if (red[g] < 0.5) continue;  // the group carries no redundancy: keep its sigma
@@ -127,9 +133,13 @@ double updateSigmas(Built& built, std::array<double, 4>* sig) {
   }
   for (int g = 0; g < 4; ++g) {
     const double floor = g % 2 == 0 ? kRotFloorRad : kTransFloorMm;
-    const double other = next[(g + 2) % 4];
-    next[g] = std::max({next[g], floor, kMinSigmaRatio * other});
-    change = std::max(change, std::abs(next[g] - (*sig)[g]) / (*sig)[g]);
+    next[g] = std::max({next[g], floor, kMinSigmaRatio * next[(g + 2) % 4]});
+  }
+  double change = 0;
+  for (int kind = 0; kind < 2; ++kind) {
+    const double before = std::hypot((*sig)[kind], (*sig)[kind + 2]);
+    const double after = std::hypot(next[kind], next[kind + 2]);
+    change = std::max(change, std::abs(after - before) / before);
   }
   *sig = next;
   return change;
@@ -163,8 +173,8 @@ void PairRefineOptions::check() const {
     for (int g = 0; g < 4; ++g)
       if (!(a[g] > 0) || !std::isfinite(a[g]))
         throw std::invalid_argument(std::string("hand-eye pair refinement: sigmas.") + names[g] +
-                                    " must be positive and finite (got " +
-                                    std::to_string(a[g]) + ")");
+                                    " must be positive and finite (got " + std::to_string(a[g]) +
+                                    ")");
   }
   if (!(robust_scale > 0))
     throw std::invalid_argument("hand-eye pair refinement: robust_scale must be positive");
@@ -204,8 +214,8 @@ Refined refineWithPairs(const Problem& p, const Solution& initial, const PairRef
   double cost = 0;
   built->problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
   out.final_cost = cost;
-  out.covariance = poseCovariance(built->problem, built->x.data(), built->y.data(),
-                                  "hand-eye pair refinement");
+  out.covariance =
+      poseCovariance(built->problem, built->x.data(), built->y.data(), "hand-eye pair refinement");
   out.std_X = poseStd(out.covariance.topLeftCorner<6, 6>());
   out.std_Y = poseStd(out.covariance.bottomRightCorner<6, 6>());
   out.solution.method = "refine-pairs";

@@ -181,7 +181,7 @@ CalibrateHandEyeResult calibrateHandEye(const CalibrateHandEyeOptions& o,
   r.method = o.method;
   for (const auto& m : r.methods)
     if (m.method == o.method) r.chosen = m.solution;
-  r.residuals = o.method == "refined"
+  r.residuals = o.method == "refined" && !r.refined.view_rms_px.empty()
                     ? handeye::poseResiduals(problem, r.chosen.X, r.chosen.Y, r.refined.view_rms_px)
                     : handeye::poseResiduals(problem, r.chosen.X, r.chosen.Y);
   const bool eye_to_hand = r.setup == "eye-to-hand";

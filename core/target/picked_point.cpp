@@ -41,12 +41,11 @@ PickedTarget pickedPointTarget(const std::vector<Eigen::Vector3d>& points,
   const double r2 = radius_mm * radius_mm;
   for (const auto& p : points)
     if (p.allFinite() && (p - picked).squaredNorm() <= r2) sel.push_back(p);
-  const std::string where = "within " + fixed(radius_mm, 2) + " mm of the picked point " +
-                            fixed(picked, 2);
+  const std::string where =
+      "within " + fixed(radius_mm, 2) + " mm of the picked point " + fixed(picked, 2);
   if (static_cast<int>(sel.size()) < kMinNeighbours)
-    throw std::runtime_error("pickedPointTarget: only " + std::to_string(sel.size()) +
-                             " points " + where + "; need at least " +
-                             std::to_string(kMinNeighbours) +
+    throw std::runtime_error("pickedPointTarget: only " + std::to_string(sel.size()) + " points " +
+                             where + "; need at least " + std::to_string(kMinNeighbours) +
                              " (pick on the surface or increase the radius)");
   PickedTarget t;
   t.neighbours = static_cast<int>(sel.size());
@@ -64,8 +63,8 @@ PickedTarget pickedPointTarget(const std::vector<Eigen::Vector3d>& points,
       fit = fitPlane(sel);
     }
   } catch (const std::invalid_argument&) {
-    throw std::runtime_error("pickedPointTarget: the " + std::to_string(t.neighbours) +
-                             " points " + where + " are collinear; no surface normal");
+    throw std::runtime_error("pickedPointTarget: the " + std::to_string(t.neighbours) + " points " +
+                             where + " are collinear; no surface normal");
   }
   t.inliers = static_cast<int>(sel.size());
   t.rms_mm = fit.rms;
@@ -80,8 +79,8 @@ PickedTarget pickedPointTarget(const std::vector<Eigen::Vector3d>& points,
   t.normal = n;
   t.point = picked - n.dot(picked - fit.centroid) * n;
 
-  const Eigen::Vector3d ref = std::abs(n.x()) < kCos30 ? Eigen::Vector3d::UnitX()
-                                                       : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d ref =
+      std::abs(n.x()) < kCos30 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d x = (ref - ref.dot(n) * n).normalized();
   t.T_frame_target.linear() << x, n.cross(x), n;
   t.T_frame_target.translation() = t.point;

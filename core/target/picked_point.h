@@ -11,11 +11,11 @@
 namespace stria {
 
 struct PickedTarget {
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // `picked` projected onto the local plane
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();    // `picked` projected onto the local plane
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // unit, oriented towards the viewpoint
-  double rms_mm = 0;   // of the local plane fit
-  int neighbours = 0;  // points within radius_mm of `picked`
-  int inliers = 0;     // of those, kept by the fit's residual clipping
+  double rms_mm = 0;                                  // of the local plane fit
+  int neighbours = 0;                                 // points within radius_mm of `picked`
+  int inliers = 0;  // of those, kept by the fit's residual clipping
   // Origin = point; z = normal; x = the cloud frame's x axis projected onto the tangent plane (its
   // y axis when x is within 30 deg of the normal); y = z x x.
   Pose T_frame_target = Pose::Identity();

@@ -70,7 +70,7 @@ Samples normalsAndOutliers(const std::vector<Eigen::Vector3d>& ds, double radius
     const Eigen::Vector3d ev = eig.eigenvalues();  // ascending
     s.points.push_back(p);
     s.normals.push_back(ev(1) > 4 * ev(0) ? Eigen::Vector3d(eig.eigenvectors().col(0))
-                                           : Eigen::Vector3d::Zero());
+                                          : Eigen::Vector3d::Zero());
   }
   return s;
 }
@@ -248,9 +248,10 @@ class Extractor {
     const std::vector<int> label = components(pts, std::vector<char>(pts.size(), 1), link_, &count);
     std::vector<std::vector<int>> out(count);
     for (size_t i = 0; i < pool.size(); ++i) out[label[i]].push_back(pool[i]);
-    out.erase(std::remove_if(out.begin(), out.end(),
-                             [&](const auto& c) { return static_cast<int>(c.size()) < o_.min_points; }),
-              out.end());
+    out.erase(
+        std::remove_if(out.begin(), out.end(),
+                       [&](const auto& c) { return static_cast<int>(c.size()) < o_.min_points; }),
+        out.end());
     return out;
   }
 
@@ -324,9 +325,10 @@ PlaneRegions extractPlaneRegions(const std::vector<Eigen::Vector3d>& points,
     std::vector<int> rest = object;
     int round = 0;
     for (; round < options.max_planes; ++round) {
-      reportProgress(progress,
-                     0.4 + 0.55 * (done + (object.size() - rest.size())) / std::max<size_t>(1, total),
-                     "extracting planes");
+      reportProgress(
+          progress,
+          0.4 + 0.55 * (done + (object.size() - rest.size())) / std::max<size_t>(1, total),
+          "extracting planes");
       if (!ex.findPlane(rest, seed(), &plane)) break;
       for (const auto& part : plane.parts) {
         PlaneRegion r;

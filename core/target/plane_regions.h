@@ -18,11 +18,11 @@
 namespace stria {
 
 struct PlaneRegionOptions {
-  double voxel_mm = 2;        // downsampling grid; should be >= the point spacing
-  double inlier_mm = 0.5;     // RANSAC distance threshold
+  double voxel_mm = 2;         // downsampling grid; should be >= the point spacing
+  double inlier_mm = 0.5;      // RANSAC distance threshold
   double normal_tol_deg = 20;  // local normal vs plane normal for a region's core points
-  int max_planes = 10;        // sequential RANSAC rounds
-  int min_points = 30;        // smallest region (downsampled points) kept; also RANSAC min_inliers
+  int max_planes = 10;         // sequential RANSAC rounds
+  int min_points = 30;         // smallest region (downsampled points) kept; also RANSAC min_inliers
   uint64_t seed = 1;
   double support_diameter_mm = 0;  // wider regions are support planes; 0 = no object split
   void check() const;              // throws std::invalid_argument naming the field
@@ -40,12 +40,12 @@ struct PlaneRegion {
 
 struct PlaneRegions {
   std::vector<PlaneRegion> regions;
-  int planes = 0;              // RANSAC planes extracted
-  int objects = 0;             // groups of samples left after removing the support planes
-  int capped_objects = 0;      // objects whose RANSAC stopped at max_planes
-  size_t input_points = 0;     // finite input points
-  size_t sampled_points = 0;   // after downsampling and isolated-point removal
-  double spacing_mm = 0;       // sample spacing used for neighbourhoods (>= voxel_mm)
+  int planes = 0;             // RANSAC planes extracted
+  int objects = 0;            // groups of samples left after removing the support planes
+  int capped_objects = 0;     // objects whose RANSAC stopped at max_planes
+  size_t input_points = 0;    // finite input points
+  size_t sampled_points = 0;  // after downsampling and isolated-point removal
+  double spacing_mm = 0;      // sample spacing used for neighbourhoods (>= voxel_mm)
 };
 
 // Throws std::invalid_argument for bad options; skips non-finite points. progress may cancel.

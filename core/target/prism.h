@@ -45,16 +45,25 @@ std::string toString(const PrismSpec& spec);
 double prismSlantWidth(const PrismSpec& spec);        // S, mm
 double prismSlantNormalAngle(const PrismSpec& spec);  // angle between slanted outward normals, rad
 
+// How the corner is found (see plane_regions.h, prism_corner.h, prism_refine.h): the cloud is
+// voxel-downsampled; the table (planes wider than any prism face) is extracted first by RANSAC;
+// the rest splits into objects, each searched by sequential RANSAC for planes, each plane split
+// into connected regions. Every triple of regions is tested as the corner: outward normals at the
+// spec's angles, convex, the planes meeting near all three regions' points, face extents within
+// the spec. The best match is re-fitted on the full cloud and intersected.
 struct PrismLocateOptions {
   PrismSpec prism;
-  double inlier_mm = 0.5;      // RANSAC distance threshold
-  double angle_tol_deg = 4;    // tolerance on the dihedral angles vs the spec
-  double size_tol_mm = 6;      // tolerance on face extents vs the spec (and on the corner gap)
-  int max_planes = 10;         // planes extracted by sequential RANSAC before giving up
-  uint64_t seed = 1;           // RANSAC seed: same seed and cloud -> same result
-  double voxel_mm = 0;         // detection grid; 0 = automatic (min(W, H, L) / 20, >= 1 mm)
-  double edge_trim_mm = 1.5;   // final fits skip points this close to another face's plane
-  void check() const;          // throws std::invalid_argument naming the field
+  double inlier_mm = 0.5;    // RANSAC distance threshold
+  double angle_tol_deg = 4;  // tolerance on the dihedral angles vs the spec
+  // Tolerance on face extents vs the spec. Faces shorter than the spec are tolerated (warnings)
+  // down to 40 % (occlusion), longer ones are not. Also the base of the tolerance on how near the
+  // planes' intersection must be to each face's points (plus 6 voxels for the sampling).
+  double size_tol_mm = 6;
+  int max_planes = 10;        // planes extracted by sequential RANSAC (per object) before giving up
+  uint64_t seed = 1;          // RANSAC seed: same seed and cloud -> same result
+  double voxel_mm = 0;        // detection grid, >= the point spacing; 0 = max(1, min(W, H, L) / 20)
+  double edge_trim_mm = 1.5;  // final fits skip points this close to another face's plane
+  void check() const;         // throws std::invalid_argument naming the field
 };
 
 struct LocatedPlane {

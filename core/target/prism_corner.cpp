@@ -72,8 +72,8 @@ TripleGeometry tripleGeometry(const std::vector<PlaneRegion>& regions, const std
         if (outward[h].signedDistance(p) > cvx_tol) ++outside;
       const double frac = static_cast<double>(outside) / static_cast<double>(pts.size());
       if (frac > kMaxOutsideFraction) {
-        g.failures.push_back("region #" + std::to_string(t[f]) + " lies " +
-                             fixed(100 * frac, 0) + " % outside the plane of region #" + std::to_string(t[h]) +
+        g.failures.push_back("region #" + std::to_string(t[f]) + " lies " + fixed(100 * frac, 0) +
+                             " % outside the plane of region #" + std::to_string(t[h]) +
                              ": not a convex corner");
         g.excess += frac / kMaxOutsideFraction;
       }
@@ -88,20 +88,25 @@ TripleGeometry tripleGeometry(const std::vector<PlaneRegion>& regions, const std
     return g;
   }
   // The regions' samples stop short of the edges (sparse sampling, the rim lost to the other
-  // faces): the gap tolerance allows for that on top of size_tol_mm.
-  const double gap_tol = options.size_tol_mm + 4 * detectionVoxel(options);
+  // faces): the gap tolerance allows for that on top of size_tol_mm. One face may stop farther
+  // short (twice the tolerance: occluded near the corner, by a clamp say) when the other two
+  // reach the vertex.
+  const double gap_tol = options.size_tol_mm + 6 * detectionVoxel(options);
+  std::array<double, 3> gaps;
   for (int f = 0; f < 3; ++f) {
     double best = std::numeric_limits<double>::infinity();
     for (const auto& p : regions[t[f]].points) best = std::min(best, (p - g.vertex).squaredNorm());
-    const double gap = std::sqrt(best);
-    g.gap_penalty += std::pow(gap / gap_tol, 2);
-    if (gap > gap_tol) {
-      g.failures.push_back("the planes meet at " + fixed(g.vertex, 1) + ", " + fixed(gap, 1) +
-                           " mm from the nearest point of region #" +
-                           std::to_string(t[f]) + " (tolerance " + fixed(gap_tol, 1) +
-                           " mm)");
-      g.excess += gap / gap_tol - 1;
-    }
+    gaps[f] = std::sqrt(best);
+    g.gap_penalty += std::pow(gaps[f] / gap_tol, 2);
+  }
+  const int farthest = static_cast<int>(std::max_element(gaps.begin(), gaps.end()) - gaps.begin());
+  for (int f = 0; f < 3; ++f) {
+    const double tol = f == farthest ? 2 * gap_tol : gap_tol;
+    if (gaps[f] <= tol) continue;
+    g.failures.push_back("the planes meet at " + fixed(g.vertex, 1) + ", " + fixed(gaps[f], 1) +
+                         " mm from the nearest point of region #" + std::to_string(t[f]) +
+                         " (tolerance " + fixed(tol, 1) + " mm)");
+    g.excess += gaps[f] / tol - 1;
   }
   return g;
 }
@@ -264,9 +269,8 @@ std::vector<CornerCandidate> evaluateCorners(const std::vector<PlaneRegion>& reg
           c.vertex = geo.vertex;
           bool a_left = true;
           try {
-            c.T_frame_target =
-                prismTargetFrame(c.planes[0].normal, c.planes[1].normal, c.planes[2].normal,
-                                 c.vertex, &a_left);
+            c.T_frame_target = prismTargetFrame(c.planes[0].normal, c.planes[1].normal,
+                                                c.planes[2].normal, c.vertex, &a_left);
           } catch (const std::invalid_argument& ex) {
             c.failures.push_back(ex.what());
             c.excess += 1;
@@ -281,9 +285,8 @@ std::vector<CornerCandidate> evaluateCorners(const std::vector<PlaneRegion>& reg
           const Pose T_target_frame = c.T_frame_target.inverse();
           checkSlantedExtents(regions[c.regions[0]], "face_left #" + std::to_string(c.regions[0]),
                               T_target_frame, spec, &check);
-          checkSlantedExtents(regions[c.regions[1]],
-                              "face_right #" + std::to_string(c.regions[1]), T_target_frame,
-                              spec, &check);
+          checkSlantedExtents(regions[c.regions[1]], "face_right #" + std::to_string(c.regions[1]),
+                              T_target_frame, spec, &check);
           checkEndExtents(regions[c.regions[2]], "end face #" + std::to_string(c.regions[2]),
                           T_target_frame, spec, &check);
           out.push_back(std::move(c));

@@ -18,8 +18,7 @@ namespace stria {
 // slanted faces (a, b, any order) and of the end face. Sets *a_is_left when face a is on the
 // frame's -y side. Throws std::invalid_argument when n_a and n_b are (near-)parallel.
 Pose prismTargetFrame(const Eigen::Vector3d& n_a, const Eigen::Vector3d& n_b,
-                      const Eigen::Vector3d& n_end, const Eigen::Vector3d& vertex,
-                      bool* a_is_left);
+                      const Eigen::Vector3d& n_end, const Eigen::Vector3d& vertex, bool* a_is_left);
 
 struct CornerCandidate {
   std::array<int, 3> regions{};  // face_left, face_right, end: indices into the regions

@@ -67,8 +67,9 @@ std::string noCornerMessage(const PlaneRegions& regions, const PrismLocateOption
   std::string msg = "locatePrism: no corner matching the " + toString(options.prism) +
                     " prism among " + found + ".";
   if (regions.capped_objects > 0)
-    msg += " (" + std::to_string(regions.capped_objects) + " object(s) stopped at max_planes = " +
-           std::to_string(options.max_planes) + " planes: raise it for objects with many faces.)";
+    msg += " (" + std::to_string(regions.capped_objects) +
+           " object(s) stopped at max_planes = " + std::to_string(options.max_planes) +
+           " planes: raise it for objects with many faces.)";
   int shown = 0;
   for (size_t i = 0; i < all.size() && shown < 2; ++i) {
     bool repeat = false;
@@ -106,8 +107,8 @@ PrismLocation locatePrism(const std::vector<Eigen::Vector3d>& points,
       std::max(std::hypot(spec.length_mm, prismSlantWidth(spec)), spec.width_mm);
   ro.support_diameter_mm = face_diameter + 2 * options.size_tol_mm + 4 * voxel;
   const double end_face_samples = spec.width_mm * spec.height_mm / 2 / (voxel * voxel);
-  ro.min_points =
-      std::max(kMinRegionPoints, static_cast<int>(std::lround(kMinRegionFraction * end_face_samples)));
+  ro.min_points = std::max(kMinRegionPoints,
+                           static_cast<int>(std::lround(kMinRegionFraction * end_face_samples)));
   const PlaneRegions regions = extractPlaneRegions(finite, ro, scaledProgress(progress, 0, 0.7));
   const std::string found = summary(regions, voxel);
   int face_regions = 0;

@@ -12,12 +12,12 @@ namespace stria {
 namespace {
 
 constexpr double kDegToRad = 3.14159265358979323846 / 180;
-constexpr int kPasses = 3;            // re-select points and re-fit the three faces
-constexpr int kClipRounds = 4;        // residual clipping rounds per fit
-constexpr double kClipSigmas = 3;     // clip |residual| > this * 1.4826 * MAD
+constexpr int kPasses = 3;             // re-select points and re-fit the three faces
+constexpr int kClipRounds = 4;         // residual clipping rounds per fit
+constexpr double kClipSigmas = 3;      // clip |residual| > this * 1.4826 * MAD
 constexpr double kClipFloorMm = 1e-4;  // for noise-free clouds
 constexpr int kMinFacePoints = 10;
-constexpr int kFewFacePoints = 100;   // warn below
+constexpr int kFewFacePoints = 100;  // warn below
 const char* const kRoles[3] = {"face_left", "face_right", "end"};
 
 struct FaceFit {
@@ -147,8 +147,8 @@ void checkExtents(const std::vector<Eigen::Vector3d>& points, const std::array<P
   const PrismSpec& s = options.prism;
   auto check = [&](const std::string& what, double measured, double spec) {
     if (measured < spec - options.size_tol_mm)
-      warnings->push_back(what + " measures " + fixed(measured, 1) + " mm, spec " +
-                          fixed(spec, 1) + " mm: partly occluded, or the prism spec is wrong");
+      warnings->push_back(what + " measures " + fixed(measured, 1) + " mm, spec " + fixed(spec, 1) +
+                          " mm: partly occluded, or the prism spec is wrong");
   };
   const double q = 0.999;
   check("face_left from the ridge down", quantile(across_or_depth[0], q), prismSlantWidth(s));

@@ -36,9 +36,10 @@ struct Normalized {
 };
 
 void expectConsistent(const Normalized& x, const Normalized& y, const char* what) {
-  std::printf("[ %-13s ] error / std RMS over 30 trials: X rot %.2f trans %.2f, Y rot %.2f "
-              "trans %.2f\n",
-              what, x.rotRms(), x.transRms(), y.rotRms(), y.transRms());
+  std::printf(
+      "[ %-13s ] error / std RMS over 30 trials: X rot %.2f trans %.2f, Y rot %.2f "
+      "trans %.2f\n",
+      what, x.rotRms(), x.transRms(), y.rotRms(), y.transRms());
   for (double v : {x.rotRms(), x.transRms(), y.rotRms(), y.transRms()}) {
     EXPECT_GT(v, 0.5) << what;
     EXPECT_LT(v, 2.0) << what;
@@ -68,9 +69,10 @@ TEST(Covariance, PairRefinementStdMatchesTheScatter) {
   }
   expectConsistent(nx, ny, "refine-pairs");
   // The combined (A and B) noise of each kind is what the data determine.
-  std::printf("[ refine-pairs  ] mean estimated combined sigma: %.4f deg (simulated %.4f), "
-              "%.3f mm (simulated %.3f)\n",
-              rot_sum / kDeg, std::hypot(0.05, 0.02), trans_sum, std::hypot(0.5, 0.2));
+  std::printf(
+      "[ refine-pairs  ] mean estimated combined sigma: %.4f deg (simulated %.4f), "
+      "%.3f mm (simulated %.3f)\n",
+      rot_sum / kDeg, std::hypot(0.05, 0.02), trans_sum, std::hypot(0.5, 0.2));
   EXPECT_NEAR(rot_sum / kDeg, std::hypot(0.05, 0.02), 0.2 * std::hypot(0.05, 0.02));
   EXPECT_NEAR(trans_sum, std::hypot(0.5, 0.2), 0.2 * std::hypot(0.5, 0.2));
 }
@@ -119,13 +121,16 @@ TEST(PairRefinement, RobustLossResistsOneWrongPose) {
   bad.B[6].translation() += Eigen::Vector3d(15, -10, 5);
   PairRefineOptions robust;
   robust.robust = true;
-  const double e_clean = translationDistance(refineWithPairs(clean, solveLinear(clean)).solution.X, rig.X);
-  const double e_plain = translationDistance(refineWithPairs(bad, solveLinear(bad)).solution.X, rig.X);
+  const double e_clean =
+      translationDistance(refineWithPairs(clean, solveLinear(clean)).solution.X, rig.X);
+  const double e_plain =
+      translationDistance(refineWithPairs(bad, solveLinear(bad)).solution.X, rig.X);
   const double e_robust =
       translationDistance(refineWithPairs(bad, solveLinear(bad), robust).solution.X, rig.X);
-  std::printf("[ robust pairs  ] X trans error clean %.3f mm, one pose 19 mm off: plain %.3f mm, "
-              "robust %.3f mm\n",
-              e_clean, e_plain, e_robust);
+  std::printf(
+      "[ robust pairs  ] X trans error clean %.3f mm, one pose 19 mm off: plain %.3f mm, "
+      "robust %.3f mm\n",
+      e_clean, e_plain, e_robust);
   EXPECT_GT(e_plain, 2 * e_clean);
   EXPECT_LT(e_robust, 0.6 * e_plain);
 }

@@ -30,9 +30,7 @@ inline Eigen::Vector3d gaussian3(std::mt19937& rng, double sigma) {
   return {g(rng), g(rng), g(rng)};
 }
 
-inline Eigen::Vector3d randomUnit(std::mt19937& rng) {
-  return gaussian3(rng, 1).normalized();
-}
+inline Eigen::Vector3d randomUnit(std::mt19937& rng) { return gaussian3(rng, 1).normalized(); }
 
 // A pose with a random rotation of angle in [min_deg, max_deg] and a translation in a box.
 inline Pose randomPose(std::mt19937& rng, double min_deg, double max_deg, double half_box_mm) {

@@ -76,7 +76,7 @@ TEST(Jacobians, ACostInAllNoiseModels) {
     for (NoiseOn b_model : {NoiseOn::Pose, NoiseOn::Inverse}) {
       const Pose A = test::addNoise(rng, rig.A[0], 0.2 * kDeg, 1);
       const Pose B = test::addNoise(rng, rig.B[0], 0.2 * kDeg, 1);
-      ACost c{rig.X, rig.Y, modelFrame(A, a_model), modelFrame(B, b_model), a_model, b_model,
+      ACost c{rig.X,     rig.Y,  modelFrame(A, a_model), modelFrame(B, b_model), a_model, b_model,
               1 / 0.001, 1 / 0.5};
       ceres::AutoDiffCostFunction<ACost, 6, 6, 6, 6> cost(new ACost(c));
       auto f = [&](const std::vector<std::vector<double>>& p) {
@@ -84,9 +84,9 @@ TEST(Jacobians, ACostInAllNoiseModels) {
         c(p[0].data(), p[1].data(), p[2].data(), r.data());
         return r;
       };
-      expectJacobiansMatch(cost, f, {randomDelta(rng), randomDelta(rng), randomDelta(rng)},
-                           "ACost a " + std::to_string(int(a_model)) + " b " +
-                               std::to_string(int(b_model)));
+      expectJacobiansMatch(
+          cost, f, {randomDelta(rng), randomDelta(rng), randomDelta(rng)},
+          "ACost a " + std::to_string(int(a_model)) + " b " + std::to_string(int(b_model)));
     }
 }
 
@@ -168,8 +168,12 @@ TEST(ImageCost, TemplatedProjectionMatchesTheCameraModel) {
 TEST(ImageCost, PointBehindTheCameraIsRejected) {
   const CameraModel cam = test::testCamera();
   // X = identity camera at the base, board 500 mm behind it.
-  ReprojectionCost c{&cam, Pose::Identity(), test::makePose({0, 0, 0}, {0, 0, -500}),
-                     Pose::Identity(), Eigen::Vector3d::Zero(), Eigen::Vector2d::Zero()};
+  ReprojectionCost c{&cam,
+                     Pose::Identity(),
+                     test::makePose({0, 0, 0}, {0, 0, -500}),
+                     Pose::Identity(),
+                     Eigen::Vector3d::Zero(),
+                     Eigen::Vector2d::Zero()};
   const double zero[6] = {0, 0, 0, 0, 0, 0};
   double r[2];
   EXPECT_FALSE(c(zero, zero, r));

@@ -48,7 +48,8 @@ TEST(MotionCheck, TwoPosesAreTooFew) {
 TEST(MotionCheck, PureTranslationsAreRefused) {
   std::vector<Pose> flange;
   for (int i = 0; i < 6; ++i)
-    flange.push_back(test::makePose({0.3, 0.2, 0.1}, {400.0 + 30 * i, 50.0 * (i % 3), 600.0 - 20 * i}));
+    flange.push_back(
+        test::makePose({0.3, 0.2, 0.1}, {400.0 + 30 * i, 50.0 * (i % 3), 600.0 - 20 * i}));
   expectThrowWith<HandEyeMotionError>(
       [&] { checkMotion(stationsFrom(flange)); },
       "the largest rotation between any two robot (flange poses) poses is 0.00 deg (need at "
@@ -60,7 +61,8 @@ TEST(MotionCheck, PureTranslationsAreRefused) {
 TEST(MotionCheck, SmallRotationsAreRefused) {
   std::vector<Pose> flange;
   for (int i = 0; i < 6; ++i)
-    flange.push_back(test::makePose({0.3 + 0.01 * i, 0.2, 0.1 - 0.01 * (i % 2)}, {400.0 + 30 * i, 0, 600}));
+    flange.push_back(
+        test::makePose({0.3 + 0.01 * i, 0.2, 0.1 - 0.01 * (i % 2)}, {400.0 + 30 * i, 0, 600}));
   expectThrowWith<HandEyeMotionError>([&] { checkMotion(stationsFrom(flange)); },
                                       "need at least 5.00 deg");
   MotionCheckOptions lenient;

@@ -24,8 +24,7 @@ TEST(SetupName, RoundTripsAndUnknownNamesListTheValidOnes) {
   EXPECT_EQ(parseSetup("  Eye-In-Hand "), Setup::EyeInHand);
   expectThrowWith<std::invalid_argument>([] { parseSetup("eye-on-hand"); },
                                          "unknown hand-eye setup 'eye-on-hand'");
-  expectThrowWith<std::invalid_argument>([] { parseSetup(""); },
-                                         "'eye-to-hand' and 'eye-in-hand'");
+  expectThrowWith<std::invalid_argument>([] { parseSetup(""); }, "'eye-to-hand' and 'eye-in-hand'");
 }
 
 TEST(MakeProblem, EyeToHandKeepsTheFlangePoseAndEyeInHandInvertsIt) {
@@ -59,7 +58,10 @@ TEST(MakeProblem, BadInputGivesMessagesNamingThePairAndPose) {
   const auto good = test::pairsOf(rig.A, rig.B, Setup::EyeToHand);
 
   expectThrowWith<std::invalid_argument>(
-      [&] { makeProblem(Setup::EyeToHand, {good[0], good[1]}); }, "at least 3 pose pairs (got 2)");
+      [&] {
+        makeProblem(Setup::EyeToHand, {good[0], good[1]});
+      },
+      "at least 3 pose pairs (got 2)");
 
   auto scaled = good;
   scaled[2].T_cam_board.linear() *= 1.01;  // not a rotation

@@ -81,10 +81,11 @@ TEST(RefineImages, RecoversXAndYTightlyAndBeatsLinearFromPnP) {
       ref_sum = {ref_sum.xr + e.xr, ref_sum.xt + e.xt, ref_sum.yr + e.yr, ref_sum.yt + e.yt};
     }
   }
-  std::printf("[ refine-images ] mean error X %.5f deg %.4f mm, Y %.5f deg %.4f mm "
-              "(linear from PnP: %.5f deg %.4f mm, %.5f deg %.4f mm)\n",
-              ref_sum.xr / 10, ref_sum.xt / 10, ref_sum.yr / 10, ref_sum.yt / 10,
-              lin_sum.xr / 10, lin_sum.xt / 10, lin_sum.yr / 10, lin_sum.yt / 10);
+  std::printf(
+      "[ refine-images ] mean error X %.5f deg %.4f mm, Y %.5f deg %.4f mm "
+      "(linear from PnP: %.5f deg %.4f mm, %.5f deg %.4f mm)\n",
+      ref_sum.xr / 10, ref_sum.xt / 10, ref_sum.yr / 10, ref_sum.yt / 10, lin_sum.xr / 10,
+      lin_sum.xt / 10, lin_sum.yr / 10, lin_sum.yt / 10);
   EXPECT_LT(ref_sum.xr, 0.7 * lin_sum.xr);
   EXPECT_LT(ref_sum.xt, 0.7 * lin_sum.xt);
   EXPECT_LT(ref_sum.yr, 0.7 * lin_sum.yr);
@@ -106,9 +107,10 @@ TEST(RefineImages, RobustLossRejectsAViewWithCorruptedPixels) {
   const Refined robust = refineWithImages(d.problem, d.views, test::testCamera(), init, ro);
   const Errors ec = errorsOf(r_clean.solution, clean), ep = errorsOf(plain.solution, d),
                er = errorsOf(robust.solution, d);
-  std::printf("[ robust        ] X trans error clean %.4f mm, corrupted view plain %.4f mm, "
-              "robust %.4f mm; view 4 RMS %.2f px\n",
-              ec.xt, ep.xt, er.xt, robust.view_rms_px[4]);
+  std::printf(
+      "[ robust        ] X trans error clean %.4f mm, corrupted view plain %.4f mm, "
+      "robust %.4f mm; view 4 RMS %.2f px\n",
+      ec.xt, ep.xt, er.xt, robust.view_rms_px[4]);
   EXPECT_GT(ep.xt, 10 * ec.xt);  // the corrupted view does pull the plain solution
   // The robust solution is as good as without the corrupted view (14 views instead of 15).
   EXPECT_LT(er.xt, 2 * ec.xt + 0.005);
@@ -128,7 +130,8 @@ TEST(RefineImages, RobustLossRejectsAViewWithCorruptedPixels) {
 TEST(RefineImages, EmptyViewsAreAllowedAndReportedAsMinusOne) {
   ImageData d = imageData(9);
   d.views[2] = BoardObservation{};
-  const Refined r = refineWithImages(d.problem, d.views, test::testCamera(), solveLinear(d.problem));
+  const Refined r =
+      refineWithImages(d.problem, d.views, test::testCamera(), solveLinear(d.problem));
   EXPECT_EQ(r.view_rms_px[2], -1);
   EXPECT_LT(errorsOf(r.solution, d).xt, 0.2);
 }

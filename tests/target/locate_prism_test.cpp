@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -92,7 +93,6 @@ TEST(LocatePrism, VertexAndFrameAtLowNoise) {
   EXPECT_NEAR(c_t.z(), -30, 0.1);
 }
 
-
 TEST(LocatePrism, SeveralYawsAndNoiseLevels) {
   struct Case {
     double yaw_deg, noise_mm, spacing_mm, vertex_mm, axis_deg;
@@ -124,8 +124,8 @@ TEST(LocatePrism, FarEndFaceVisible) {
   const PrismLocation loc = locatePrism(s.cloud());
   EXPECT_TRUE(within(errorsOf(loc, s.truth()), 0.05, 0.2));
   // And it is not the near end (which the scanner cannot see).
-  EXPECT_GT((loc.vertex - s.scan.T_cloud_world * s.prism.T_world_target(false).translation()).norm(),
-            70);
+  EXPECT_GT(
+      (loc.vertex - s.scan.T_cloud_world * s.prism.T_world_target(false).translation()).norm(), 70);
 }
 
 TEST(LocatePrism, PicksThePrismMatchingTheSpec) {
@@ -144,8 +144,8 @@ TEST(LocatePrism, PicksThePrismMatchingTheSpec) {
   PrismLocateOptions o;
   o.prism = {30, 20, 40};
   const PrismLocation found = locatePrism(cloud, o);
-  EXPECT_TRUE(within(errorsOf(found, s.scan.T_cloud_world * small.T_world_target(false)), 0.05,
-                     0.3));
+  EXPECT_TRUE(
+      within(errorsOf(found, s.scan.T_cloud_world * small.T_world_target(false)), 0.05, 0.3));
 }
 
 TEST(LocatePrism, ShadowBandHolesAndAShortRidge) {
@@ -219,7 +219,8 @@ TEST(LocatePrism, ErrorWhenTheSpecIsWrong) {
   // Right angles, wrong size: the faces are larger than the spec allows.
   o.prism = {45, 30, 60};
   const std::string size_msg = test::expectThrowWith<std::runtime_error>(
-      [&] { locatePrism(cloud, o); }, {"face_left #", "along the ridge, spec 60.0 mm (tolerance 6.0)"});
+      [&] { locatePrism(cloud, o); },
+      {"face_left #", "along the ridge, spec 60.0 mm (tolerance 6.0)"});
   std::cout << "[ message  ] " << size_msg << "\n";
 }
 
@@ -274,6 +275,86 @@ TEST(LocatePrism, RuntimeOn200kPoints) {
 #ifdef NDEBUG
   EXPECT_LT(seconds, 2.0);  // optimised builds only; typically a few tenths
 #endif
+}
+
+TEST(LocatePrism, ClutteredTable) {
+  // Seven boxes around the prism: more planes in the scene than max_planes, which counts per
+  // object once the table is out.
+  Scene s;
+  s.box = false;
+  s.solids = {test::prismSolid(60, 40, 80, s.prism.T_world_prism)};
+  const double pos[7][3] = {{-40, 115, 20},  {80, 100, -15}, {110, -20, 40}, {60, -120, 5},
+                            {-90, -110, 30}, {-120, 60, 60}, {-130, -20, 10}};
+  for (const auto& p : pos)
+    s.solids.push_back(test::boxSolid(45, 40, 30 + p[2] / 3, test::yawAt(p[0], p[1], p[2] * kDeg)));
+  const PrismLocation loc = locatePrism(test::scanScene(s.solids, s.scan));
+  EXPECT_TRUE(within(errorsOf(loc, s.truth()), 0.05, 0.2));
+}
+
+TEST(LocatePrism, BoxAgainstTheFaceNearTheCorner) {
+  // A 20 mm high block against the right face's base from the corner end to mid-length hides
+  // the lower half of that face there (a clamp, say).
+  Scene s;
+  Pose T_prism_block = Pose::Identity();
+  T_prism_block.translation() = Eigen::Vector3d(25, 30 + 15, 0);
+  s.solids = {test::prismSolid(60, 40, 80, s.prism.T_world_prism),
+              test::boxSolid(50, 30, 20, s.prism.T_world_prism * T_prism_block)};
+  const PrismLocation loc = locatePrism(test::scanScene(s.solids, s.scan));
+  EXPECT_TRUE(within(errorsOf(loc, s.truth()), 0.05, 0.2));
+}
+
+TEST(LocatePrism, RandomScenes) {
+  // Random prism pose, sensor pose, noise, density (sparser on oblique faces), outliers and
+  // clutter, including blocks against the prism. Scenes where a target face is seen or lit at
+  // more than ~80 deg from its normal are left out: the scanner would not see that face.
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> U(0, 1);
+  auto uni = [&](double a, double b) { return a + (b - a) * U(rng); };
+  int tried = 0;
+  while (tried < 10) {
+    const bool far = U(rng) < 0.3;
+    Scene s;
+    s.far_end = far;
+    s.prism = test::placePrism(60, 40, 80, uni(-40, 40), uni(-40, 40),
+                               (uni(-60, 60) + (far ? 180 : 0)) * kDeg);
+    s.scan.noise_mm = uni(0.02, 0.06);
+    s.scan.spacing_mm = uni(0.7, 1.3);
+    s.scan.outlier_fraction = uni(0, 0.03);
+    s.scan.incidence_density = U(rng) < 0.5;
+    s.scan.camera = Eigen::Vector3d(uni(-450, -250), uni(-120, 120), uni(550, 850));
+    s.scan.laser = s.scan.camera + Eigen::Vector3d(uni(-50, 50), uni(-250, 250), uni(-50, 50));
+    s.scan.seed = static_cast<uint64_t>(tried + 1);
+    Eigen::Quaterniond q(uni(-1, 1), uni(-1, 1), uni(-1, 1), uni(-1, 1));
+    s.scan.T_cloud_world.linear() = q.normalized().toRotationMatrix();
+    s.scan.T_cloud_world.translation() = Eigen::Vector3d(uni(-200, 200), uni(-200, 200), 800);
+    s.solids = {test::prismSolid(60, 40, 80, s.prism.T_world_prism)};
+    const Eigen::Vector3d centre = s.prism.T_world_prism * Eigen::Vector3d(40, 0, 0);
+    for (int b = 0; b < 3; ++b) {
+      const double a = (uni(0, 120) + 120 * b) * kDeg, d = uni(100, 140);
+      s.solids.push_back(
+          test::boxSolid(uni(30, 60), uni(30, 60), uni(15, 60),
+                         test::yawAt(centre.x() + d * std::cos(a), centre.y() + d * std::sin(a),
+                                     uni(0, 90) * kDeg)));
+    }
+    if (U(rng) < 0.3) {
+      Pose T_prism_block = Pose::Identity();
+      T_prism_block.translation() = Eigen::Vector3d(uni(25, 55), 45, 0);
+      s.solids.push_back(test::boxSolid(50, 30, 20, s.prism.T_world_prism * T_prism_block));
+    }
+    bool seen = true;
+    for (int f : {0, 1, far ? 3 : 2}) {
+      const test::Polygon& face = s.solids[0].faces[f];
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (const auto& v : face.v) c += v / static_cast<double>(face.v.size());
+      for (const Eigen::Vector3d& e : {s.scan.camera, s.scan.laser})
+        seen &= face.n.dot((e - c).normalized()) > 0.17;
+    }
+    if (!seen) continue;
+    ++tried;
+    SCOPED_TRACE("random scene " + std::to_string(tried));
+    const PrismLocation loc = locatePrism(test::scanScene(s.solids, s.scan));
+    EXPECT_TRUE(within(errorsOf(loc, s.truth()), 0.05, 0.2));
+  }
 }
 
 }  // namespace

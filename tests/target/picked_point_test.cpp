@@ -50,9 +50,10 @@ TEST(PickedPoint, PlaneNormalPointAndOrientation) {
   const Eigen::Vector3d picked = origin + 4.3 * a + 0.7 * n;  // picked 0.7 mm off the surface
   const Eigen::Vector3d camera = origin + 600 * n + Eigen::Vector3d(50, 80, 0);
   const PickedTarget t = pickedPointTarget(pts, picked, camera);
-  std::cout << "[ measured ] plane, noise 0.05 mm, r 5 mm: normal error " << angle(t.normal, n) / kDeg
-            << " deg, point error " << (t.point - (origin + 4.3 * a)).norm() << " mm, "
-            << t.neighbours << " neighbours, " << t.inliers << " inliers\n";
+  std::cout << "[ measured ] plane, noise 0.05 mm, r 5 mm: normal error "
+            << angle(t.normal, n) / kDeg << " deg, point error "
+            << (t.point - (origin + 4.3 * a)).norm() << " mm, " << t.neighbours << " neighbours, "
+            << t.inliers << " inliers\n";
   EXPECT_LT(angle(t.normal, n), 1.0 * kDeg);
   EXPECT_LT((t.point - (origin + 4.3 * a)).norm(), 0.05);
   EXPECT_NEAR(t.rms_mm, 0.05, 0.02);
@@ -100,13 +101,12 @@ TEST(PickedPoint, SphereNormalIsRadial) {
   }
   const Eigen::Vector3d camera = centre + Eigen::Vector3d(100, -50, 700);
   for (const Eigen::Vector3d& dir : {Eigen::Vector3d(0.2, 0.1, 1), Eigen::Vector3d(0.6, -0.5, 0.6),
-                                    Eigen::Vector3d(-0.3, 0.8, 0.5)}) {
+                                     Eigen::Vector3d(-0.3, 0.8, 0.5)}) {
     const Eigen::Vector3d radial = dir.normalized();
     const Eigen::Vector3d on_surface = centre + R * radial;
     const PickedTarget t = pickedPointTarget(pts, on_surface, camera, 4.0);
-    std::cout << "[ measured ] sphere R 40, r 4 mm: normal error "
-              << angle(t.normal, radial) / kDeg << " deg, point "
-              << (t.point - on_surface).dot(radial) << " mm along the normal\n";
+    std::cout << "[ measured ] sphere R 40, r 4 mm: normal error " << angle(t.normal, radial) / kDeg
+              << " deg, point " << (t.point - on_surface).dot(radial) << " mm along the normal\n";
     EXPECT_LT(angle(t.normal, radial), 0.5 * kDeg) << radial.transpose();
     // The local plane sits inside the sphere by about half the sagitta r^2 / (2R) = 0.2 mm.
     const double inside = (on_surface - t.point).dot(radial);
@@ -124,7 +124,8 @@ TEST(PickedPoint, XAxisFallsBackToYNearTheCloudXAxis) {
   std::vector<Eigen::Vector3d> pts;
   for (int i = -5; i <= 5; ++i)
     for (int j = -5; j <= 5; ++j) pts.emplace_back(10, i * 0.5, j * 0.5);
-  const PickedTarget t = pickedPointTarget(pts, Eigen::Vector3d(11, 0, 0), Eigen::Vector3d(50, 0, 0));
+  const PickedTarget t =
+      pickedPointTarget(pts, Eigen::Vector3d(11, 0, 0), Eigen::Vector3d(50, 0, 0));
   EXPECT_LT((t.normal - Eigen::Vector3d::UnitX()).norm(), 1e-9);
   EXPECT_LT((t.point - Eigen::Vector3d(10, 0, 0)).norm(), 1e-9);
   EXPECT_LT((t.T_frame_target.linear().col(0) - Eigen::Vector3d::UnitY()).norm(), 1e-9);
@@ -146,8 +147,11 @@ TEST(PickedPoint, Errors) {
   // One scan line: collinear.
   std::vector<Eigen::Vector3d> line;
   for (int i = 0; i < 20; ++i) line.emplace_back(i * 0.3, 0, 0);
-  expectThrowWith<std::runtime_error>([&] { pickedPointTarget(line, {1, 0, 0}, cam); },
-                                      {"collinear"});
+  expectThrowWith<std::runtime_error>(
+      [&] {
+        pickedPointTarget(line, {1, 0, 0}, cam);
+      },
+      {"collinear"});
   // The viewpoint in the (exact) surface plane: which side is out is undefined.
   const auto exact = noisyPlane(origin, n, 0, 0, 1);
   expectThrowWith<std::runtime_error>(

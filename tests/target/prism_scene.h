@@ -80,7 +80,9 @@ inline Solid prismSolid(double W, double H, double L, const Pose& T_world_prism)
 // Box frame: base centred at the origin on z = 0.
 inline Solid boxSolid(double dx, double dy, double dz, const Pose& T_world_box) {
   const double x = dx / 2, y = dy / 2;
-  auto P = [&](double sx, double sy, double sz) { return Eigen::Vector3d(sx * x, sy * y, sz * dz); };
+  auto P = [&](double sx, double sy, double sz) {
+    return Eigen::Vector3d(sx * x, sy * y, sz * dz);
+  };
   const Pose& T = T_world_box;
   Solid s;
   s.faces.push_back(polygon(T, {P(-1, -1, 1), P(1, -1, 1), P(1, 1, 1), P(-1, 1, 1)}, {0, 0, 1}));
@@ -101,7 +103,7 @@ inline Pose yawAt(double x, double y, double yaw_rad) {
 
 struct ScanOptions {
   double spacing_mm = 1.0;
-  double noise_mm = 0.05;         // isotropic Gaussian, per axis
+  double noise_mm = 0.05;          // isotropic Gaussian, per axis
   double outlier_fraction = 0.01;  // uniform in the scene's bounding box
   double table_half_x = 160, table_half_y = 160;
   Eigen::Vector3d camera{-350, -50, 650};  // world frame (table z = 0)
@@ -120,7 +122,8 @@ struct ScanOptions {
 // An arbitrary sensor-like pose: the table is nowhere near axis-aligned in the cloud frame.
 inline Pose arbitraryPose() {
   Pose T = Pose::Identity();
-  T.linear() = Eigen::AngleAxisd(2.3, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  T.linear() =
+      Eigen::AngleAxisd(2.3, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(120, -80, 900);
   return T;
 }

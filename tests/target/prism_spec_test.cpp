@@ -28,9 +28,9 @@ TEST(PrismSpec, ParsesBothForms) {
 }
 
 TEST(PrismSpec, RejectsBadTextQuotingIt) {
-  for (const std::string bad : {"", "60x40", "60,40,80,1", "a,b,c", "60;40;80", "60,40x80",
-                                "60x40x", "60 40 80", "0x40x80", "60,-40,80", "60,40,nan",
-                                "60,40,inf"}) {
+  for (const std::string bad :
+       {"", "60x40", "60,40,80,1", "a,b,c", "60;40;80", "60,40x80", "60x40x", "60 40 80", "0x40x80",
+        "60,-40,80", "60,40,nan", "60,40,inf"}) {
     SCOPED_TRACE(bad);
     expectThrowWith<std::invalid_argument>([&] { parsePrismSpec(bad); },
                                            {"prism spec \"" + bad + "\""});
@@ -53,12 +53,21 @@ TEST(PrismSpec, DerivedGeometry) {
 }
 
 TEST(PrismSpec, ChecksNameTheField) {
-  expectThrowWith<std::invalid_argument>([] { PrismSpec{0, 40, 80}.check(); },
-                                         {"PrismSpec.width_mm", "got 0"});
-  expectThrowWith<std::invalid_argument>([] { PrismSpec{60, NAN, 80}.check(); },
-                                         {"PrismSpec.height_mm"});
-  expectThrowWith<std::invalid_argument>([] { PrismSpec{60, 40, -2}.check(); },
-                                         {"PrismSpec.length_mm", "got -2"});
+  expectThrowWith<std::invalid_argument>(
+      [] {
+        PrismSpec{0, 40, 80}.check();
+      },
+      {"PrismSpec.width_mm", "got 0"});
+  expectThrowWith<std::invalid_argument>(
+      [] {
+        PrismSpec{60, NAN, 80}.check();
+      },
+      {"PrismSpec.height_mm"});
+  expectThrowWith<std::invalid_argument>(
+      [] {
+        PrismSpec{60, 40, -2}.check();
+      },
+      {"PrismSpec.length_mm", "got -2"});
   EXPECT_NO_THROW(PrismSpec{}.check());
 }
 
@@ -67,8 +76,7 @@ TEST(PrismLocateOptions, ChecksNameTheField) {
   auto expectField = [](auto mutate, const std::string& field) {
     PrismLocateOptions o;
     mutate(o);
-    expectThrowWith<std::invalid_argument>([&] { o.check(); },
-                                           {"PrismLocateOptions." + field});
+    expectThrowWith<std::invalid_argument>([&] { o.check(); }, {"PrismLocateOptions." + field});
   };
   expectField([](auto& o) { o.prism.width_mm = -1; }, "prism: PrismSpec.width_mm");
   expectField([](auto& o) { o.inlier_mm = 0; }, "inlier_mm");
