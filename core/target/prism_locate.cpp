@@ -114,8 +114,9 @@ PrismLocation locatePrism(const std::vector<Eigen::Vector3d>& points,
   int face_regions = 0;
   for (const auto& r : regions.regions) face_regions += !r.support;
   if (face_regions < 3)
-    throw std::runtime_error("locatePrism: no corner of the " + toString(spec) + " prism: only " +
-                             found + "; a corner needs 3 (is the prism in the cloud?)");
+    throw std::runtime_error(
+        "locatePrism: no corner of the " + toString(spec) + " prism: only " + found +
+        "; a corner needs 3 planar regions besides the table (is the prism in the cloud?)");
   reportProgress(progress, 0.7, "matching the prism corner");
 
   const std::vector<CornerCandidate> candidates = evaluateCorners(regions.regions, options);
@@ -125,7 +126,13 @@ PrismLocation locatePrism(const std::vector<Eigen::Vector3d>& points,
   if (!best) throw std::runtime_error(noCornerMessage(regions, options, found));
 
   reportProgress(progress, 0.8, "fitting the prism faces");
-  PrismLocation loc = refinePrismCorner(finite, regions.regions, *best, options);
+  PrismLocation loc;
+  try {
+    loc = refinePrismCorner(finite, regions.regions, *best, options);
+  } catch (const std::invalid_argument& e) {  // degenerate re-fit: a data problem, not an argument
+    throw std::runtime_error(std::string("locatePrism: the final fit of the corner at ") +
+                             fixed(best->vertex, 1) + " failed: " + e.what());
+  }
   for (const auto& c : candidates)
     if (&c != best && c.valid() && (c.vertex - best->vertex).norm() > kDistinctCornerMm) {
       loc.warnings.push_back("another corner also matches the prism at " + fixed(c.vertex, 1) +

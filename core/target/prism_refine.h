@@ -3,7 +3,7 @@
 // least squares on the points of its own face region, leaving out the points within
 // edge_trim_mm of the other faces' planes (and of planes adjacent to the face, e.g. the table),
 // where the scanner's edge effects bias points; residual outliers are clipped (3 sigma, MAD).
-// The corner is re-assigned and re-fitted twice, then the planes are intersected.
+// Points are re-selected and the faces re-fitted in three passes, then the planes intersected.
 #include <Eigen/Core>
 #include <vector>
 
