@@ -23,12 +23,14 @@ double angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 std::vector<Eigen::Vector3d> noisyPlane(const Eigen::Vector3d& origin, const Eigen::Vector3d& n,
                                         double noise, int outliers, uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::normal_distribution<double> g(0, noise);
+  std::normal_distribution<double> g(0, noise > 0 ? noise : 1);
+  const double scale = noise > 0 ? 1 : 0;
   std::uniform_real_distribution<double> u(-30, 30);
   const Eigen::Vector3d a = n.unitOrthogonal(), b = n.cross(a);
   std::vector<Eigen::Vector3d> pts;
   for (double s = -30; s <= 30; s += 1)
-    for (double t = -30; t <= 30; t += 1) pts.push_back(origin + s * a + t * b + g(rng) * n);
+    for (double t = -30; t <= 30; t += 1)
+      pts.push_back(origin + s * a + t * b + scale * g(rng) * n);
   for (int i = 0; i < outliers; ++i)
     pts.push_back(origin + Eigen::Vector3d(u(rng), u(rng), u(rng)) / 10);  // within ~5 mm
   return pts;

@@ -168,7 +168,8 @@ void samplePolygon(const Polygon& poly, double s, std::mt19937_64& rng, F&& fn) 
 inline std::vector<Eigen::Vector3d> scanScene(const std::vector<Solid>& solids,
                                               const ScanOptions& o) {
   std::mt19937_64 rng(o.seed);
-  std::normal_distribution<double> noise(0, o.noise_mm);
+  std::normal_distribution<double> noise(0, o.noise_mm > 0 ? o.noise_mm : 1);
+  const double noise_scale = o.noise_mm > 0 ? 1 : 0;
   std::vector<Eigen::Vector3d> world;
   std::uniform_real_distribution<double> unit(0, 1);
   auto visible = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
@@ -179,7 +180,7 @@ inline std::vector<Eigen::Vector3d> scanScene(const std::vector<Solid>& solids,
     return !(o.drop && o.drop(p));
   };
   auto add = [&](const Eigen::Vector3d& p) {
-    world.push_back(p + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+    world.push_back(p + noise_scale * Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
   };
   const double X = o.table_half_x, Y = o.table_half_y;
   const Polygon table{{{-X, -Y, 0}, {X, -Y, 0}, {X, Y, 0}, {-X, Y, 0}}, {0, 0, 1}};
