@@ -7,11 +7,6 @@ namespace stria {
 
 namespace {
 
-void writePose(cv::FileStorage& fs, const char* key, const Pose& T) {
-  const auto m = toRowMajor(T);
-  fs << key << std::vector<double>(m.begin(), m.end());
-}
-
 void writeVector3(cv::FileStorage& fs, const char* key, const Eigen::Vector3d& v) {
   if (!v.allFinite())
     throw std::invalid_argument(std::string("calibration handeye section: ") + key +
@@ -37,8 +32,8 @@ void writeHandEyeSection(cv::FileStorage& fs, const HandEyeSection& s) {
   fs.startWriteStruct("handeye", cv::FileNode::MAP);
   writeYamlString(fs, "setup", s.setup);
   writeYamlString(fs, "method", s.method);
-  writePose(fs, "X", s.X);
-  writePose(fs, "Y", s.Y);
+  writeRowMajorPose(fs, "X", s.X);
+  writeRowMajorPose(fs, "Y", s.Y);
   fs << "rms_rot_deg" << s.rms_rot_deg;
   fs << "rms_trans_mm" << s.rms_trans_mm;
   fs << "rms_reproj_px" << s.rms_reproj_px;
@@ -84,8 +79,8 @@ HandEyeSection readHandEyeSection(const YamlMap& m) {
 
 void writeToolSection(cv::FileStorage& fs, const ToolSection& s) {
   fs.startWriteStruct("tool", cv::FileNode::MAP);
-  writePose(fs, "T_flange_tool", s.T_flange_tool);
-  writePose(fs, "T_tool_board", s.T_tool_board);
+  writeRowMajorPose(fs, "T_flange_tool", s.T_flange_tool);
+  writeRowMajorPose(fs, "T_tool_board", s.T_tool_board);
   writeYamlString(fs, "source", s.source);
   writeYamlString(fs, "solved_at", s.solved_at);
   fs.endWriteStruct();

@@ -12,11 +12,6 @@ namespace stria {
 
 namespace {
 
-void writePose(cv::FileStorage& fs, const char* key, const Pose& T) {
-  const auto m = toRowMajor(T);
-  fs << key << std::vector<double>(m.begin(), m.end());
-}
-
 bool endsWithJson(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -32,8 +27,8 @@ void fillPairs(cv::FileStorage& fs, const PosePairsFile& file) {
   for (const auto& p : file.pairs) {
     fs.startWriteStruct("", cv::FileNode::MAP);
     writeYamlString(fs, "name", p.name);
-    writePose(fs, "T_base_flange", p.T_base_flange);
-    writePose(fs, "T_cam_board", p.T_cam_board);
+    writeRowMajorPose(fs, "T_base_flange", p.T_base_flange);
+    writeRowMajorPose(fs, "T_cam_board", p.T_cam_board);
     fs.endWriteStruct();
   }
   fs.endWriteStruct();

@@ -6,10 +6,6 @@
 namespace stria {
 
 namespace {
-void writePose(cv::FileStorage& fs, const char* key, const Pose& T) {
-  const auto m = toRowMajor(T);
-  fs << key << std::vector<double>(m.begin(), m.end());
-}
 void writePoint(cv::FileStorage& fs, const char* key, const Eigen::Vector3d& p) {
   fs << key << std::vector<double>{p.x(), p.y(), p.z()};
 }
@@ -20,10 +16,10 @@ void writeTarget(const std::filesystem::path& path, const TargetRecord& t) {
     fs.writeComment("Stria target: frame z = outward surface normal; mm.");
     fs << "format_version" << 1;
     writeYamlString(fs, "kind", t.kind);
-    writePose(fs, "T_cam_target", t.T_cam_target);
+    writeRowMajorPose(fs, "T_cam_target", t.T_cam_target);
     writePoint(fs, "vertex_cam_mm", t.T_cam_target.translation());
     if (t.T_base_target) {
-      writePose(fs, "T_base_target", *t.T_base_target);
+      writeRowMajorPose(fs, "T_base_target", *t.T_base_target);
       writePoint(fs, "vertex_base_mm", t.T_base_target->translation());
     }
   });

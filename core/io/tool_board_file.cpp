@@ -34,8 +34,7 @@ void writeToolBoard(const std::filesystem::path& path, const Pose& T_tool_board)
   writeYamlAtomic(path, [&](cv::FileStorage& fs) {
     fs.writeComment("Board on the tool (mount drawing): T_tool_board, row-major 4x4, mm.");
     fs << "format_version" << 1;
-    const auto m = toRowMajor(T_tool_board);
-    fs << "T_tool_board" << std::vector<double>(m.begin(), m.end());
+    writeRowMajorPose(fs, "T_tool_board", T_tool_board);
   });
 }
 

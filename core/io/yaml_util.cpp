@@ -188,6 +188,11 @@ Pose getRowMajorPose(const YamlMap& map, std::string_view key) {
   }
 }
 
+void writeRowMajorPose(cv::FileStorage& fs, const char* key, const Pose& T) {
+  const auto m = toRowMajor(T);
+  fs << key << std::vector<double>(m.begin(), m.end());
+}
+
 Pose getPose(const YamlMap& map, std::string_view key) {
   const cv::FileNode node = map.raw(key);
   if (node.isSeq()) return getRowMajorPose(map, key);

@@ -52,6 +52,9 @@ class YamlMap {
 // rigid transform.
 Pose getRowMajorPose(const YamlMap& map, std::string_view key);
 
+// Writes `T` under `key` as 16 numbers, row-major 4x4 (the form getRowMajorPose reads).
+void writeRowMajorPose(cv::FileStorage& fs, const char* key, const Pose& T);
+
 // A pose given either as 16 numbers (row-major 4x4, mm) or as {xyz_mm: [x, y, z], abc_deg: [a, b,
 // c]} with KUKA A B C angles (ZYX intrinsic, degrees), the form rig files use.
 Pose getPose(const YamlMap& map, std::string_view key);

@@ -148,22 +148,22 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   g.calibrated = galvoPlaneErrors(o.rig, gr.calibration.model, calibrated);
   g.between = galvoPlaneErrors(o.rig, gr.calibration.model, between);
   r.galvo = g;
-  if (o.scan_steps == 0) return r;
-
-  ScanOptions sc;
-  sc.calib = r.calibration_file;
-  sc.session = r.session_dir;
-  sc.out = o.work_dir / "scan.ply";
-  const ScanResult sr = scanSession(sc, scaledProgress(progress, 0.9 * e0, e0));
-  ScanAccuracy s;
-  s.frames = sr.frames;
-  s.points = sr.cloud.size();
-  s.valid_points = sr.cloud.validCount();
-  s.frames_per_second = sr.frames_per_second;
-  s.cloud_file = sc.out;
-  // Table points only: within 3 mm of the true table plane (the prism stands 40 mm tall).
-  s.table = planeScanErrors(sr.cloud, tablePlaneInCamera(o.rig), 3.0);
-  r.scan = s;
+  if (o.scan_steps > 0) {
+    ScanOptions sc;
+    sc.calib = r.calibration_file;
+    sc.session = r.session_dir;
+    sc.out = o.work_dir / "scan.ply";
+    const ScanResult sr = scanSession(sc, scaledProgress(progress, 0.9 * e0, e0));
+    ScanAccuracy s;
+    s.frames = sr.frames;
+    s.points = sr.cloud.size();
+    s.valid_points = sr.cloud.validCount();
+    s.frames_per_second = sr.frames_per_second;
+    s.cloud_file = sc.out;
+    // Table points only: within 3 mm of the true table plane (the prism stands 40 mm tall).
+    s.table = planeScanErrors(sr.cloud, tablePlaneInCamera(o.rig), 3.0);
+    r.scan = s;
+  }
   if (!experiments) return r;
   PositioningOptions po;
   po.rig = o.rig;

@@ -78,7 +78,8 @@ TEST(CliPositioning, CalibrateHandEyeScanLocateMove) {
   EXPECT_EQ(j["joints_deg"].size(), 6u);
   // Tool pointing down 150 mm: the flange is 150 mm above the vertex.
   EXPECT_NEAR(j["T_base_flange"][11].get<double>(), 40.0 + 150.0, 1.5);
-  r = runStria("move --calib " + c + " --vertex 3000,0,40 --frame base --orientation "
+  r = runStria("move --calib " + c +
+               " --vertex 3000,0,40 --frame base --orientation "
                "kuka-abc:0,0,180 --dry-run");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("cannot reach"), std::string::npos) << r.err;

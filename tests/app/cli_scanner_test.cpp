@@ -18,9 +18,8 @@ TEST(CliScanner, SimulateCalibrateGalvoScanExtract) {
   test::TempDir tmp;
   const std::string s = "'" + (tmp / "s").string() + "'";
   const std::string c = "'" + (tmp / "c.yaml").string() + "'";
-  auto r =
-      runStria("simulate --out " + s +
-               " --views 10 --galvo-voltages 6 --handeye-poses 0 --scan-steps 12 --json");
+  auto r = runStria("simulate --out " + s +
+                    " --views 10 --galvo-voltages 6 --handeye-poses 0 --scan-steps 12 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["scan_frames"], 12);

@@ -14,6 +14,8 @@
 #include "core/geometry/fit.h"
 #include "core/geometry/transform.h"
 
+#include "support/expect_throw.h"
+
 namespace stria::test {
 
 constexpr double kDeg = M_PI / 180;
@@ -144,17 +146,6 @@ inline PlaneError planeError(const Plane& model, const SynthGalvo& g, double u) 
   e.angle_rad = std::acos(std::min(1.0, std::abs(model.normal.dot(t.normal))));
   e.offset_mm = std::abs(model.signedDistance(g.beamPoint(u)));
   return e;
-}
-
-// Runs `f`, expecting an exception of type E whose message contains `needle`.
-template <typename E, typename F>
-void expectThrowWith(F f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one containing \"" << needle << "\"";
-  } catch (const E& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
 }
 
 }  // namespace stria::test

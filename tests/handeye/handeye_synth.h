@@ -14,7 +14,11 @@
 #include "core/handeye/problem.h"
 #include "core/handeye/refine_images.h"
 
+#include "support/expect_throw.h"
+
 namespace stria::handeye::test {
+
+using stria::test::expectThrowWith;
 
 constexpr double kDeg = M_PI / 180;
 
@@ -143,17 +147,6 @@ struct PoseError {
 };
 inline PoseError poseError(const Pose& est, const Pose& truth) {
   return {rotationDistance(est, truth), translationDistance(est, truth)};
-}
-
-// Runs `f`, expecting an exception of type E whose message contains `needle`.
-template <typename E, typename F>
-void expectThrowWith(F f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception; expected one containing \"" << needle << "\"";
-  } catch (const E& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
 }
 
 }  // namespace stria::handeye::test
