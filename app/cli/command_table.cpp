@@ -6,7 +6,8 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"demo", "run the method on the virtual rig and report its accuracy against the truth",
        "usage: stria demo [--rig RIG.yaml] [--seed N] [--views N] [--galvo-poses N]\n"
-       "                  [--scan-steps N] [--handeye-poses N] [--galvo-model paper|mirror]\n"
+       "                  [--galvo-voltages N] [--scan-steps N] [--handeye-poses N]\n"
+       "                  [--galvo-model paper|mirror|auto]\n"
        "                  [--no-positioning] [--no-loo] [--error-budget] [--work DIR] [--json]\n"
        "\n"
        "Renders a session from the virtual rig (default: the built-in paper rig), then from the\n"
@@ -20,6 +21,7 @@ const std::vector<Command>& commands() {
        "  --seed N          random seed for poses and noise (default 1); same seed, same images\n"
        "  --views N         camera-calibration views (default 20)\n"
        "  --galvo-poses N   galvo board poses (default 4; 0 skips galvo and scan)\n"
+       "  --galvo-voltages N voltages per galvo board pose (default 11)\n"
        "  --scan-steps N    scan frames (default 400; 0 skips the scan)\n"
        "  --handeye-poses N hand-eye robot poses (default 20; 0 skips hand-eye and positioning)\n"
        "  --no-positioning  skip the positioning experiments\n"

@@ -75,6 +75,7 @@ int runDemo(Args& args) {
   o.seed = static_cast<uint64_t>(args.integer("--seed", 1));
   o.camera_views = static_cast<int>(args.integer("--views", 20));
   o.galvo_poses = static_cast<int>(args.integer("--galvo-poses", 4));
+  o.galvo_voltages = static_cast<int>(args.integer("--galvo-voltages", 11));
   o.scan_steps = static_cast<int>(args.integer("--scan-steps", 400));
   o.handeye_poses = static_cast<int>(args.integer("--handeye-poses", 20));
   o.positioning = !args.flag("--no-positioning");
