@@ -184,7 +184,7 @@ const std::vector<Command>& commands() {
       {"move", "flange pose that puts the tool on a target (and move the virtual robot)",
        "usage: stria move --calib CALIB.yaml (--target FILE | --vertex x,y,z [--frame cam|base])\n"
        "                  --orientation CONV:a,b,c|target [--robot virtual] [--rig RIG.yaml]\n"
-       "                  [--dry-run] [--json]\n"
+       "                  [--workspace x0,y0,z0,x1,y1,z1] [--dry-run] [--json]\n"
        "\n"
        "T_base_flange = T_base_cam * T_cam_tool * inverse(T_flange_tool) (paper Eq. 12-13),\n"
        "checked with the robot's nominal kinematics (joint limits, reach) before anything moves.\n"
@@ -196,6 +196,7 @@ const std::vector<Command>& commands() {
        "                    'target': the tool's z into the surface along the target's normal\n"
        "  --robot virtual   execute on the virtual robot (default: plan only)\n"
        "  --rig FILE        the robot's kinematics (nominal DH table); default the built-in rig\n"
+       "  --workspace BOX   refuse flange positions outside this box (base frame, mm)\n"
        "  --dry-run         plan only, even with --robot\n"
        "  --json            T_base_flange (16 numbers), flange_pose {convention, values},\n"
        "                    T_base_tool, target_base_mm, joints_deg, orientation, executed\n",

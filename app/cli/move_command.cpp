@@ -20,6 +20,19 @@ int runMove(Args& args) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("move: --orientation: ") + e.what());
   }
+  if (auto v = args.value("--workspace")) {
+    double b[6];
+    char tail = 0;
+    if (std::sscanf(v->c_str(), "%lf,%lf,%lf,%lf,%lf,%lf%c", &b[0], &b[1], &b[2], &b[3], &b[4],
+                    &b[5], &tail) != 6 ||
+        !(b[0] < b[3] && b[1] < b[4] && b[2] < b[5]))
+      throw UsageError(
+          "move: --workspace must be xmin,ymin,zmin,xmax,ymax,zmax in mm (base), "
+          "each min below its max; got '" +
+          *v + "'");
+    o.workspace.min = Eigen::Vector3d(b[0], b[1], b[2]);
+    o.workspace.max = Eigen::Vector3d(b[3], b[4], b[5]);
+  }
   const auto robot_name = args.value("--robot");
   if (robot_name && *robot_name != "virtual")
     throw UsageError("move: --robot must be 'virtual' (real robots come with the devices)");

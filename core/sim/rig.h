@@ -63,7 +63,8 @@ enum class ObjectType { Plane, Prism };
 // Plane: size_x by size_y rectangle centred at the object origin, normal +z.
 // Prism: a triangular prism lying on its rectangular face on the object's xy plane; the
 // triangle (base width, height) spans x and z, extruded along y by `length_mm`; its apex ridge
-// is at x = 0, z = height. The vertex target is the apex ridge's end at y = +length/2.
+// is at x = 0, z = height. The vertex targets are the ridge's ends (y = +-length/2); the demo
+// uses the one whose end face the camera sees.
 struct SimObject {
   ObjectType type = ObjectType::Plane;
   std::string name;

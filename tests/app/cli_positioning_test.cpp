@@ -83,6 +83,11 @@ TEST(CliPositioning, CalibrateHandEyeScanLocateMove) {
                "kuka-abc:0,0,180 --dry-run");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("cannot reach"), std::string::npos) << r.err;
+  r = runStria("move --calib " + c +
+               " --vertex 700,0,40 --frame base --orientation "
+               "kuka-abc:0,0,180 --workspace 0,-500,200,1500,500,1500");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("workspace box"), std::string::npos) << r.err;
   r = runStria("move --calib " + c + " --vertex 700,0,40 --orientation rpy:0,0,180");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("kuka-abc"), std::string::npos) << r.err;
