@@ -151,6 +151,14 @@ TEST_F(HandEyeOps, BadOptionsAndFilesNameTheProblem) {
   s.calib = dir() / "camera.yaml";
   s.out = copy / "he.yaml";
   EXPECT_NE(errorOf([&] { calibrateHandEye(s); }).find("pose_003.yaml"), std::string::npos);
+
+  // A pose typed by hand in a convention Stria does not know.
+  fs::remove(copy / "session" / "handeye" / "pose_003.png");
+  std::ofstream(copy / "session" / "handeye" / "pose_005.yaml", std::ios::trunc)
+      << "format_version: 1\nconvention: rpy\nxyz_mm: [500, 0, 300]\nrotation: [0, 180, 0]\n";
+  const std::string msg = errorOf([&] { calibrateHandEye(s); });
+  EXPECT_NE(msg.find("pose_005.yaml"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("kuka-abc"), std::string::npos) << msg;  // the valid names are listed
 }
 
 TEST_F(HandEyeOps, MoveRefusesUnreachableTargetsAndNeedsTheCalibration) {
