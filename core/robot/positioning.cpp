@@ -44,10 +44,9 @@ ApproachOrientation ApproachOrientation::parse(const std::string& text) {
   o.convention = parseRotationConvention(text.substr(0, colon));
   o.values = parseNumbers(text.substr(colon + 1), text);
   if (static_cast<int>(o.values.size()) != valueCount(o.convention))
-    throw std::invalid_argument("orientation '" + text + "': " +
-                                conventionName(o.convention) + " needs " +
-                                std::to_string(valueCount(o.convention)) + " values, got " +
-                                std::to_string(o.values.size()));
+    throw std::invalid_argument("orientation '" + text + "': " + conventionName(o.convention) +
+                                " needs " + std::to_string(valueCount(o.convention)) +
+                                " values, got " + std::to_string(o.values.size()));
   if (conventionUsesAngles(o.convention))
     for (double& v : o.values) v *= kDeg;
   rotationFromValues(o.convention, o.values);  // validates (e.g. a zero quaternion)
@@ -75,8 +74,7 @@ Pose flangePoseForTarget(const Pose& T_base_target, const ApproachOrientation& o
         T_base_target.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).matrix();
   } else {
     // The orientation names the flange; Eq. 13 gives the tool's.
-    T_base_tool.linear() =
-        rotationFromValues(o.convention, o.values) * T_flange_tool.linear();
+    T_base_tool.linear() = rotationFromValues(o.convention, o.values) * T_flange_tool.linear();
   }
   T_base_tool.translation() = T_base_target.translation();
   return T_base_tool * T_flange_tool.inverse();

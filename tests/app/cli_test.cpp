@@ -178,9 +178,8 @@ TEST(Cli, SimulateRejectsBadRigFile) {
 
 TEST(Cli, DemoJson) {
   test::TempDir tmp;
-  const auto r =
-      runStria("demo --views 8 --scan-steps 30 --handeye-poses 0 --json --work '" +
-               (tmp / "w").string() + "'");
+  const auto r = runStria("demo --views 8 --scan-steps 30 --handeye-poses 0 --json --work '" +
+                          (tmp / "w").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* side : {"true", "estimated"})

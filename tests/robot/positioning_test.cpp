@@ -49,8 +49,8 @@ TEST(Positioning, FlangePoseFollowsEquation12) {
   EXPECT_LT(((F * T_flange_tool).translation() - T_base_target.translation()).norm(), 1e-9);
   EXPECT_TRUE(F.linear().isApprox(rotationFromValues(o.convention, o.values), 1e-12));
   // Target frame: the tool's z points into the surface (against the target's z).
-  const Pose G = flangePoseForTarget(T_base_target, ApproachOrientation::parse("target"),
-                                     T_flange_tool);
+  const Pose G =
+      flangePoseForTarget(T_base_target, ApproachOrientation::parse("target"), T_flange_tool);
   const Pose tool = G * T_flange_tool;
   EXPECT_LT((tool.translation() - T_base_target.translation()).norm(), 1e-9);
   EXPECT_NEAR(tool.linear().col(2).dot(T_base_target.linear().col(2)), -1.0, 1e-12);
