@@ -118,8 +118,9 @@ PositioningSummary summarise(const std::vector<PositioningCase>& a,
 
 PositioningReport runPositioningExperiments(const PositioningOptions& o, const Progress& progress) {
   const RigCalibration calib = readCalibration(o.calib);
-  if (!calib.handeye || !calib.tool)
-    throw std::runtime_error("demo: '" + o.calib.string() + "' has no hand-eye and tool sections");
+  if (!calib.handeye || !calib.handeye->eyeToHand() || !calib.tool)
+    throw std::runtime_error("demo: '" + o.calib.string() +
+                             "' has no eye-to-hand hand-eye and tool sections");
   int prism_index = -1;
   const sim::SimObject prism = findPrism(o.rig, &prism_index);
   PrismSpec spec;
