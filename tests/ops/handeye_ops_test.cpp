@@ -11,6 +11,7 @@
 #include "core/ops/move.h"
 #include "core/ops/simulate.h"
 #include "core/sim/ground_truth.h"
+#include "support/expect_throw.h"
 #include "support/test_support.h"
 
 namespace stria::ops {
@@ -19,14 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kRad = 180.0 / M_PI;
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test::errorOf;
 
 class HandEyeOps : public ::testing::Test {
  protected:

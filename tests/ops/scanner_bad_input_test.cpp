@@ -11,6 +11,7 @@
 #include "core/ops/scan.h"
 #include "core/ops/simulate.h"
 #include "core/stripe/stripe.h"
+#include "support/expect_throw.h"
 #include "support/test_support.h"
 
 namespace stria::ops {
@@ -18,16 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The message of whatever `f` throws (these operations throw invalid_argument for bad options
-// and runtime_error for bad data); "(no error)" when it does not throw.
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+// These operations throw invalid_argument for bad options and runtime_error for bad data.
+using test::errorOf;
 
 // A small session (galvo set and a short scan) and a calibration file with the TRUE camera, so
 // the tests run quickly; the galvo step is what is under test.
