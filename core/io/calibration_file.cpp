@@ -154,6 +154,12 @@ RigCalibration readCalibration(const std::filesystem::path& path) {
   return rig;
 }
 
+RigCalibration calibrationToUpdate(const std::filesystem::path& out,
+                                   const std::filesystem::path& in,
+                                   const RigCalibration& in_calib) {
+  return out != in && std::filesystem::exists(out) ? readCalibration(out) : in_calib;
+}
+
 std::string utcNowIso8601() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
   std::tm tm{};

@@ -66,6 +66,12 @@ void writeCalibration(const std::filesystem::path& path, const RigCalibration& r
 // camera_matrix and distortion_coefficients.
 RigCalibration readCalibration(const std::filesystem::path& path);
 
+// What a calibration step writes its result into: the current content of `out` when it is
+// another, existing file than the step's input `in` (so its other sections are kept), otherwise
+// `in_calib`, the input as read.
+RigCalibration calibrationToUpdate(const std::filesystem::path& out,
+                                   const std::filesystem::path& in, const RigCalibration& in_calib);
+
 // The current time as "YYYY-MM-DDTHH:MM:SSZ".
 std::string utcNowIso8601();
 

@@ -187,7 +187,7 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
   section.other_holdout_rms_mm = r.other.holdout_rms_mm;
   section.solved_at = utcNowIso8601();
   // Re-read the output (it may be another file than --calib) to keep its other sections.
-  RigCalibration out = fs::exists(o.out) && o.out != o.calib ? readCalibration(o.out) : calib;
+  RigCalibration out = calibrationToUpdate(o.out, o.calib, calib);
   out.camera = calib.camera;  // the planes belong to the camera they were solved with
   out.galvo = section;
   out.software_version.clear();

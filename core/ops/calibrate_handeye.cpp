@@ -64,7 +64,8 @@ Input readSession(const CalibrateHandEyeOptions& o, const CameraModel& camera,
   if (views.empty())
     throw std::runtime_error("calibrate handeye: no images in '" + dir.string() + "'");
   Input in;
-  const auto objects = board.objectPoints();
+  std::vector<Eigen::Vector3d> object_mm;  // the same board points for every view
+  for (const auto& p : board.objectPoints()) object_mm.emplace_back(p.x, p.y, p.z);
   for (size_t k = 0; k < views.size(); ++k) {
     const CaptureView& v = views[k];
     reportProgress(progress, 0.6 * k / views.size(), "detecting the board in " + v.name);
@@ -95,10 +96,8 @@ Input readSession(const CalibrateHandEyeOptions& o, const CameraModel& camera,
     const BoardPose pose = estimateBoardPose(camera, board, d.points);
     in.pairs.push_back({v.name, v.flange->T_base_flange, pose.T_cam_board});
     handeye::BoardObservation obs;
-    for (size_t i = 0; i < objects.size(); ++i) {
-      obs.object_mm.emplace_back(objects[i].x, objects[i].y, objects[i].z);
-      obs.pixels.emplace_back(d.points[i].x, d.points[i].y);
-    }
+    obs.object_mm = object_mm;
+    for (const auto& px : d.points) obs.pixels.emplace_back(px.x, px.y);
     in.observations.push_back(std::move(obs));
   }
   in.setup = "eye-to-hand";
@@ -127,8 +126,7 @@ CalibrateHandEyeResult calibrateHandEye(const CalibrateHandEyeOptions& o,
   // Read the files first so a bad one is reported before any work.
   RigCalibration calib;
   if (!o.calib.empty()) calib = readCalibration(o.calib);
-  RigCalibration out = calib;
-  if (o.out != o.calib && fs::exists(o.out)) out = readCalibration(o.out);
+  RigCalibration out = calibrationToUpdate(o.out, o.calib, calib);
   fs::path tool_board = o.tool_board;
   if (tool_board.empty() && !o.session.empty() &&
       fs::exists(o.session / "handeye" / "tool_board.yaml"))

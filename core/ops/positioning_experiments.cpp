@@ -187,10 +187,9 @@ PositioningReport runPositioningExperiments(const PositioningOptions& o, const P
       failure = e.what();  // reported with the case; the others still run
     }
 
-    const auto& orientations = angles ? kAngleAbc : kPositionAbc;
     const int count = angles ? static_cast<int>(std::size(kAngleAbc)) : 1;
     for (int j = 0; j < count; ++j) {
-      const double* abc = angles ? orientations[j] : orientations[k];
+      const double* abc = angles ? kAngleAbc[j] : kPositionAbc[k];
       ApproachOrientation orientation;
       orientation.convention = RotationConvention::KukaABC;
       orientation.values = {abc[0] * kDeg, abc[1] * kDeg, abc[2] * kDeg};
@@ -199,20 +198,21 @@ PositioningReport runPositioningExperiments(const PositioningOptions& o, const P
       c.index = angles ? j + 1 : k + 1;
       c.orientation = orientation.toString();
       c.target_true_base = vertex_true;
-      c.target_base = T_base_target.translation();
-      c.vertex_error_mm = (c.target_base - vertex_true).norm();
       if (!failure.empty()) {
         c.failure = failure;
         c.target_base = Eigen::Vector3d::Constant(std::nan(""));
+        c.vertex_error_mm = std::nan("");
         (angles ? report.multi_angle : report.multi_position).push_back(c);
         continue;
       }
-      // Theoretical: the true tool tip on the true vertex, taught by hand; the controller's report.
-      Pose T_true_tool = Pose::Identity();
-      T_true_tool.translation() = vertex_true;
-      T_true_tool.linear() = rotationFromValues(orientation.convention, orientation.values) *
-                             o.rig.robot.T_flange_tool.linear();
-      const auto taught = robot.placeTrueFlange(T_true_tool * o.rig.robot.T_flange_tool.inverse());
+      c.target_base = T_base_target.translation();
+      c.vertex_error_mm = (c.target_base - vertex_true).norm();
+      // Theoretical: the true tool tip on the true vertex, taught by hand (Eq. 12 with the true
+      // tool); the controller's report.
+      Pose T_base_vertex_true = Pose::Identity();
+      T_base_vertex_true.translation() = vertex_true;
+      const auto taught = robot.placeTrueFlange(
+          flangePoseForTarget(T_base_vertex_true, orientation, o.rig.robot.T_flange_tool));
       if (!taught)
         throw std::runtime_error("demo: the robot cannot reach the prism vertex of " + name +
                                  " with orientation " + c.orientation);

@@ -137,19 +137,6 @@ TEST(PairRefinement, RobustLossResistsOneWrongPose) {
 
 // ---- Images ----
 
-Pose solvePnP(const CameraModel& cam, const BoardObservation& o) {
-  std::vector<cv::Point3d> obj;
-  std::vector<cv::Point2d> img;
-  for (size_t k = 0; k < o.pixels.size(); ++k) {
-    obj.emplace_back(o.object_mm[k].x(), o.object_mm[k].y(), o.object_mm[k].z());
-    img.emplace_back(o.pixels[k].x(), o.pixels[k].y());
-  }
-  cv::Mat rvec, tvec;
-  cv::solvePnP(obj, img, cam.cameraMatrix(), cam.distCoeffs(), rvec, tvec);
-  return test::makePose({rvec.at<double>(0), rvec.at<double>(1), rvec.at<double>(2)},
-                        {tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2)});
-}
-
 TEST(Covariance, ImageRefinementStdMatchesTheScatter) {
   std::mt19937 rng(4);
   const CameraModel cam = test::testCamera();
@@ -160,7 +147,7 @@ TEST(Covariance, ImageRefinementStdMatchesTheScatter) {
     std::vector<Pose> A;
     for (const auto& T : rig.A) {
       views.push_back(test::observe(rng, cam, T, 0.2));
-      A.push_back(solvePnP(cam, views.back()));
+      A.push_back(test::boardPoseByPnP(cam, views.back()));
     }
     const Problem p = makeProblem(Setup::EyeToHand, test::pairsOf(A, rig.B, Setup::EyeToHand));
     const Refined r = refineWithImages(p, views, cam, solveLinear(p));

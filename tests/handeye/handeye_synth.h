@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <opencv2/calib3d.hpp>
 #include <random>
 #include <string>
 #include <vector>
@@ -147,6 +148,20 @@ struct PoseError {
 };
 inline PoseError poseError(const Pose& est, const Pose& truth) {
   return {rotationDistance(est, truth), translationDistance(est, truth)};
+}
+
+// The board pose of one view by OpenCV PnP (the linear solvers' input in the image tests).
+inline Pose boardPoseByPnP(const CameraModel& cam, const BoardObservation& o) {
+  std::vector<cv::Point3d> obj;
+  std::vector<cv::Point2d> img;
+  for (size_t k = 0; k < o.pixels.size(); ++k) {
+    obj.emplace_back(o.object_mm[k].x(), o.object_mm[k].y(), o.object_mm[k].z());
+    img.emplace_back(o.pixels[k].x(), o.pixels[k].y());
+  }
+  cv::Mat rvec, tvec;
+  cv::solvePnP(obj, img, cam.cameraMatrix(), cam.distCoeffs(), rvec, tvec);
+  return makePose({rvec.at<double>(0), rvec.at<double>(1), rvec.at<double>(2)},
+                  {tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2)});
 }
 
 }  // namespace stria::handeye::test

@@ -16,19 +16,6 @@ namespace {
 using test::expectThrowWith;
 using test::kDeg;
 
-Pose solvePnP(const CameraModel& cam, const BoardObservation& o) {
-  std::vector<cv::Point3d> obj;
-  std::vector<cv::Point2d> img;
-  for (size_t k = 0; k < o.pixels.size(); ++k) {
-    obj.emplace_back(o.object_mm[k].x(), o.object_mm[k].y(), o.object_mm[k].z());
-    img.emplace_back(o.pixels[k].x(), o.pixels[k].y());
-  }
-  cv::Mat rvec, tvec;
-  cv::solvePnP(obj, img, cam.cameraMatrix(), cam.distCoeffs(), rvec, tvec);
-  return test::makePose({rvec.at<double>(0), rvec.at<double>(1), rvec.at<double>(2)},
-                        {tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2)});
-}
-
 struct ImageData {
   Pose X, Y;  // truth
   Problem problem;
@@ -44,7 +31,7 @@ ImageData imageData(unsigned seed, Setup setup = Setup::EyeToHand, int n = 15,
   std::vector<Pose> A;
   for (const auto& T : rig.A) {
     d.views.push_back(test::observe(rng, cam, T, noise_px));
-    A.push_back(solvePnP(cam, d.views.back()));
+    A.push_back(test::boardPoseByPnP(cam, d.views.back()));
   }
   d.problem = makeProblem(setup, test::pairsOf(A, rig.B, setup));
   return d;
