@@ -142,16 +142,15 @@ CalibrateHandEyeResult calibrateHandEye(const CalibrateHandEyeOptions& o,
   } else {
     in = readPairs(o);
   }
-  r.setup = o.setup.empty() ? in.setup : handeye::setupName(handeye::parseSetup(o.setup));
-  const Problem problem = handeye::makeProblem(handeye::parseSetup(r.setup), in.pairs);
+  const handeye::Setup setup = handeye::parseSetup(o.setup.empty() ? in.setup : o.setup);
+  r.setup = handeye::setupName(setup);
+  const Problem problem = handeye::makeProblem(setup, in.pairs);
   handeye::checkMotion(problem);
   r.poses_used = static_cast<int>(problem.A.size());
 
   reportProgress(progress, 0.65, "checking pose-pair consistency");
   const handeye::ConsistencyReport consistency = handeye::checkConsistency(problem);
-  for (const auto& c : consistency.pairs)
-    if (!c.consistent)
-      r.inconsistent_pairs.push_back(problem.names[c.i] + "-" + problem.names[c.j]);
+  r.inconsistent_pairs = handeye::inconsistentPairNames(problem, consistency);
   r.inconsistent_poses = consistency.inconsistent_poses;
 
   reportProgress(progress, 0.7, "linear, SHAH and LI solutions");
