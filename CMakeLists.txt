@@ -20,10 +20,17 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d)
 find_package(Ceres REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# The workbench GUI: Qt5 Widgets (VTK 9.1's Qt module is built against Qt5) and VTK.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Svg PrintSupport LinguistTools Test)
+find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 RenderingCore
+             RenderingAnnotation RenderingFreeType RenderingLabel InteractionStyle
+             InteractionWidgets FiltersSources FiltersCore CommonCore CommonDataModel IOImage)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 add_subdirectory(core)
+add_subdirectory(widgets)
+add_subdirectory(translations)
 add_subdirectory(app)
 if(STRIA_BUILD_TESTS)
   enable_testing()

@@ -1,6 +1,7 @@
 // The `stria` executable: subcommands (see `stria --help`). Exit codes: 0 success, 1 failure
 // (message on stderr), 2 bad usage.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
@@ -23,6 +24,9 @@ void printUsage() {
 
 int main(int argc, char** argv) {
   std::vector<std::string> words(argv + 1, argv + argc);
+  // No arguments on a desktop: the workbench. Without a display: the command list.
+  if (words.empty() && (std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY")))
+    words.push_back("gui");
   if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
     printUsage();
     return 0;

@@ -34,10 +34,12 @@ target_sources(stria_sim PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_
 stria_module(handeye DEPS stria_camera stria_geometry Ceres::ceres opencv_calib3d)
 stria_module(target DEPS stria_geometry)
 stria_module(scan DEPS stria_galvo stria_stripe stria_camera stria_io stria_geometry)
-stria_module(ops DEPS stria_io stria_scan stria_handeye stria_target stria_galvo stria_stripe stria_camera stria_robot
+# Device interfaces and their virtual backend (the rig in process).
+stria_module(devices DEPS stria_sim stria_robot stria_geometry)
+stria_module(ops DEPS stria_devices stria_io stria_scan stria_handeye stria_target stria_galvo stria_stripe stria_camera stria_robot
              stria_geometry stria_sim Ceres::ceres)
 
 add_library(stria_core INTERFACE)
-target_link_libraries(stria_core INTERFACE stria_ops stria_sim stria_io stria_scan stria_handeye
+target_link_libraries(stria_core INTERFACE stria_ops stria_devices stria_sim stria_io stria_scan stria_handeye
                       stria_target stria_galvo
                       stria_stripe stria_camera stria_robot stria_geometry)

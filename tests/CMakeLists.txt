@@ -18,7 +18,7 @@ target_compile_definitions(stria_test_support PUBLIC
   STRIA_BINARY="$<TARGET_FILE:stria>")
 
 # One GoogleTest executable per module folder: tests/<module>/*_test.cpp.
-set(STRIA_TEST_MODULES geometry camera robot stripe galvo handeye target scan sim io ops app)
+set(STRIA_TEST_MODULES geometry camera robot stripe galvo handeye target scan sim devices io ops app)
 foreach(module IN LISTS STRIA_TEST_MODULES)
   file(GLOB test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp")
   if(test_sources)
@@ -31,6 +31,23 @@ foreach(module IN LISTS STRIA_TEST_MODULES)
       PROPERTIES TIMEOUT 900)
   endif()
 endforeach()
+
+# GUI tests: Qt Test + GoogleTest driving the workbench on the virtual rig. VTK needs a real X
+# server (Mesa llvmpipe under Xvfb; the offscreen platform does not render VTK), so ctest runs
+# every GUI test, and their discovery, under xvfb-run.
+file(GLOB gui_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gui/*_test.cpp")
+if(gui_test_sources)
+  add_executable(gui_tests ${gui_test_sources} gui/gui_test_main.cpp gui/gui_test_support.cpp)
+  set_target_properties(gui_tests PROPERTIES AUTOMOC ON
+    CROSSCOMPILING_EMULATOR "xvfb-run;-a;-s;-screen 0 1600x1000x24")
+  target_link_libraries(gui_tests PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,stria_gui>"
+                        stria_test_support Qt5::Test GTest::gtest)
+  vtk_module_autoinit(TARGETS gui_tests MODULES ${VTK_LIBRARIES})
+  gtest_discover_tests(gui_tests
+    TEST_PREFIX "gui."
+    DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT 900)
+endif()
 
 # Google Benchmark programs: measurements, not tests. Built, not run by ctest.
 file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cpp")

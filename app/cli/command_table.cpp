@@ -4,6 +4,22 @@ namespace stria::cli {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
+      {"gui", "start the workbench (the default when stria runs without arguments on a desktop)",
+       "usage: stria gui [--rig RIG.yaml] [--project FILE.stria] [--session DIR]\n"
+       "                 [--language en|zh_CN|system] [--tour DIR]\n"
+       "\n"
+       "Starts the workbench on the virtual rig (default: the built-in paper rig): live view, 3D\n"
+       "view, calibration wizards (camera, galvo, hand-eye + tool), scan, locate, teach by\n"
+       "clicking and the robot panel. Needs an X display; headless: xvfb-run -a stria gui ...\n"
+       "\n"
+       "  --rig FILE        rig file for the virtual devices (docs/rig-file.md)\n"
+       "  --project FILE    project to open (File > Save project writes one)\n"
+       "  --session DIR     session folder for captures (default ~/Stria/sessions/<time>)\n"
+       "  --language L      en, zh_CN or system (remembered for the next start)\n"
+       "  --tour DIR        open each main screen and wizard page, perform its step on the\n"
+       "                    virtual rig, save one PNG per screen to DIR, then quit (exit 1 when\n"
+       "                    a step fails); captures go to DIR/session\n",
+       runGui},
       {"demo", "run the method on the virtual rig and report its accuracy against the truth",
        "usage: stria demo [--rig RIG.yaml] [--seed N] [--views N] [--galvo-poses N]\n"
        "                  [--galvo-voltages N] [--scan-steps N] [--handeye-poses N]\n"

@@ -30,5 +30,6 @@ int runImportCamera(Args& args);
 int runCalibrateHandEye(Args& args);
 int runLocate(Args& args);
 int runMove(Args& args);
+int runGui(Args& args);
 
 }  // namespace stria::cli

@@ -81,8 +81,11 @@ void refineCorners(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::
 }
 
 bool detectClassic(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f>* pts) {
-  if (!cv::findChessboardCorners(gray, board.patternSize(), *pts,
-                                 cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE))
+  // FAST_CHECK: without a board in view the full search takes minutes on a 1.3 Mpx image
+  // (measured ~260 s); the quick corner test ends it in milliseconds.
+  if (!cv::findChessboardCorners(
+          gray, board.patternSize(), *pts,
+          cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_FAST_CHECK))
     return false;
   refineCorners(gray, board, pts);
   return true;

@@ -68,6 +68,14 @@ Pose DhRobot::forward(const Eigen::VectorXd& q) const {
   return T * T_lastlink_flange_;
 }
 
+std::vector<Pose> DhRobot::linkFrames(const Eigen::VectorXd& q) const {
+  checkSize(q, "linkFrames");
+  std::vector<Pose> frames{T_base_link0_};
+  for (int i = 0; i < dof(); ++i) frames.push_back(frames.back() * dhTransform(joints_[i], q[i]));
+  frames.push_back(frames.back() * T_lastlink_flange_);
+  return frames;
+}
+
 Eigen::MatrixXd DhRobot::jacobian(const Eigen::VectorXd& q) const {
   checkSize(q, "jacobian");
   // Joint i turns about z of frame i-1; record those axes and origins, then the flange origin.

@@ -32,6 +32,9 @@ class DhRobot {
   // 6 x dof: rows (v; w) = linear velocity of the flange origin and angular velocity, both in
   // base, per unit joint rate (mm/rad and rad/rad).
   Eigen::MatrixXd jacobian(const Eigen::VectorXd& q) const;
+  // T_base_link0, T_base_link1, ..., T_base_link(dof), T_base_flange: the chain's frames, for
+  // drawing the arm.
+  std::vector<Pose> linkFrames(const Eigen::VectorXd& q) const;
   bool withinLimits(const Eigen::VectorXd& q) const;
 
   // Damped least squares (Levenberg-Marquardt) from `seed`, projected onto the joint limits.

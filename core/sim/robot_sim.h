@@ -28,6 +28,9 @@ class RobotSim {
   // forward kinematics. nullopt when unreachable or outside the joint limits.
   std::optional<RobotState> moveTo(const Pose& T_base_flange_commanded);
 
+  // Ends a motion at joints `q` (with repeatability), as after a move the controller planned.
+  RobotState arriveAt(const Eigen::VectorXd& q) { return finish(q); }
+
   const RobotState& state() const { return state_; }
   const SimRobot& robot() const { return robot_; }
   void setRepeatabilityEnabled(bool on) { repeatability_on_ = on; }

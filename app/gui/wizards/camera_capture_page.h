@@ -1,0 +1,128 @@
+#pragma once
+// Camera wizard, page 2: live capture. The live image with the detected board, a coverage
+// meter of the captured views, automatic capture (board detected, still, and a new view), a
+// manual Capture, a robot pose plan (probe, plan, run), and the captured views as thumbnails
+// (Delete moves a view to SESSION/trash/, Undo brings it back). Every view is on disk the
+// moment it is taken (ops::captureCameraView).
+#include <QWizardPage>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "app/gui/wizards/camera_board_detector.h"
+#include "app/gui/wizards/camera_view_trash.h"
+#include "app/gui/wizards/coverage.h"
+
+class QCheckBox;
+class QLabel;
+class QListWidget;
+class QListWidgetItem;
+class QPushButton;
+class QSpinBox;
+
+namespace stria::widgets {
+class LiveView;
+}
+
+namespace stria::gui {
+
+class CameraWizard;
+class CameraPlanRunner;
+class CoverageMeter;
+class LiveFeed;
+class Task;
+
+class CameraCapturePage : public QWizardPage {
+  Q_OBJECT
+ public:
+  explicit CameraCapturePage(CameraWizard& wizard);
+  ~CameraCapturePage() override;
+
+  void initializePage() override;
+  void cleanupPage() override;
+  bool isComplete() const override;
+
+  int viewCount() const { return static_cast<int>(views_.size()); }
+  QStringList viewNames() const;
+  bool autoCapture() const;
+  bool capturing() const { return capture_task_ != nullptr; }
+  bool robotBusy() const;
+  int plannedViewCount() const;
+  const CaptureCoverage& coverage() const { return coverage_; }
+  const std::optional<LiveDetection>& lastLiveDetection() const { return last_live_; }
+  CameraPlanRunner& runner() const { return *runner_; }
+  widgets::LiveView& liveView() const { return *live_; }
+  QListWidget& viewList() const { return *list_; }
+  // True once every view's image has been detected (coverage and thumbnails up to date).
+  bool viewsDetected() const;
+
+ public slots:
+  void captureNow();
+  void setAutoCapture(bool on);
+  void presentBoard();   // virtual rig only: the board square to the camera
+  void generateViews();  // probe moves, then the plan
+  void runPlan();
+  void stopRobot();
+  void deleteSelected();  // asks first; the files go to SESSION/trash/camera/
+  void undoDelete();
+  void selectView(const QString& name);
+
+ signals:
+  void viewsChanged();
+
+ private:
+  struct View {
+    std::filesystem::path image;
+    std::vector<cv::Point2f> corners;  // empty: board not found (or not detected yet)
+    bool detected = false;             // the image itself was detected (else: live corners)
+    QListWidgetItem* item = nullptr;
+  };
+  void startLive();
+  void stopLive();
+  void onFrame();
+  void onLiveDetection(const LiveDetection& d);
+  void onViewDetection(const ViewDetection& d);
+  void onCaptured(bool ok, const QString& error, const std::string& name,
+                  const std::filesystem::path& image, const cv::Mat& pixels,
+                  const std::vector<cv::Point2f>& provisional);
+  void addView(const std::string& name, const std::filesystem::path& image,
+               const std::vector<cv::Point2f>& corners);
+  void updateCoverage();
+  void updateViewTexts();
+  void updateButtons();
+  bool confirmMotion();
+  void showStatus(QLabel* label, const QString& text, bool error);
+  void maybeAutoCapture(const LiveDetection& d);
+
+  CameraWizard& wizard_;
+  widgets::LiveView* live_;
+  LiveFeed* feed_;
+  BoardDetector* detector_;
+  CameraPlanRunner* runner_;
+  CoverageMeter* meter_;
+  QListWidget* list_;
+  QPushButton* capture_;
+  QCheckBox* auto_;
+  QLabel* live_status_;
+  QLabel* capture_status_;
+  QSpinBox* plan_views_;
+  QPushButton* present_;
+  QPushButton* generate_;
+  QPushButton* run_;
+  QPushButton* stop_;
+  QLabel* plan_status_;
+  QPushButton* delete_;
+  QPushButton* undo_button_;
+
+  std::map<std::string, View> views_;
+  CaptureCoverage coverage_;
+  cv::Size image_size_;
+  std::optional<LiveDetection> last_live_;
+  std::vector<cv::Point2f> previous_live_;
+  Task* capture_task_ = nullptr;
+  bool motion_confirmed_ = false;
+  std::vector<std::vector<TrashedFile>> trash_batches_;  // for Undo delete, newest last
+};
+
+}  // namespace stria::gui

@@ -1,0 +1,66 @@
+#pragma once
+// "Present board (virtual rig)": moves the virtual robot so it holds the board in front of the
+// camera, at a different distance and tilt for each board pose (the laser planes need stripes
+// at several depths). An operator action on the virtual rig only, what an engineer does by
+// jogging the real robot; the robot moves only after the user confirmed it once.
+#include <Eigen/Core>
+#include <QObject>
+#include <QString>
+#include <optional>
+
+#include "core/devices/virtual_cell.h"
+
+class QTimer;
+class QWidget;
+
+namespace stria::gui {
+
+class Workbench;
+
+struct BoardPresentation {
+  double distance_mm = 750;  // board centre from the camera, along the optical axis
+  double tilt_deg = 0;       // then tilted about an axis in the flange's xy plane ...
+  double tilt_axis_deg = 0;  // ... at this angle from the flange's x axis
+};
+
+// The k-th presentation (k >= 0; the table repeats).
+BoardPresentation galvoBoardPresentation(int k);
+
+// The virtual cell's square-on joints at the distance, tilted about the flange with the robot's
+// own kinematics (seeded at the square-on joints). nullopt when the robot cannot reach it.
+std::optional<Eigen::VectorXd> presentationJoints(const devices::VirtualCell& cell,
+                                                  const devices::Robot& robot,
+                                                  const BoardPresentation& presentation);
+
+class GalvoBoardPresenter : public QObject {
+  Q_OBJECT
+ public:
+  GalvoBoardPresenter(Workbench& workbench, QWidget* dialog_parent);
+  bool available() const;  // a virtual rig is connected
+  bool moving() const { return moving_; }
+  void setMotionConfirmed(bool confirmed) { confirmed_ = confirmed; }
+
+ public slots:
+  // Asks once for confirmation, then starts the move; `moved` reports the end.
+  void present(int pose_index);
+  // The presentation for the next board pose (the number of pose folders in the session).
+  void presentNext();
+  void stop();
+
+ signals:
+  void movingChanged(bool moving);
+  void moved(bool ok, const QString& message);
+
+ private:
+  void poll();
+  void finish(bool ok, const QString& message);
+
+  Workbench& workbench_;
+  QWidget* dialog_parent_;
+  QTimer* timer_;
+  bool confirmed_ = false;
+  bool moving_ = false;
+  QString what_;
+};
+
+}  // namespace stria::gui

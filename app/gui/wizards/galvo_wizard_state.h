@@ -1,0 +1,26 @@
+#pragma once
+// What the galvo wizard's pages share: the setup's choices, the latest stripe sweep, the solve
+// result and where the solve wrote it, and the boards for the 3D view.
+#include <filesystem>
+#include <optional>
+#include <vector>
+
+#include "app/gui/wizards/galvo_settings.h"
+#include "app/gui/wizards/galvo_stripe_range.h"
+#include "core/geometry/transform.h"
+#include "core/ops/calibrate_galvo.h"
+
+namespace stria::gui {
+
+struct GalvoWizardState {
+  GalvoWizardSettings settings;
+  std::optional<StripeRangeResult> stripe_range;
+  std::optional<ops::CalibrateGalvoResult> result;
+  // The solve writes into a scratch file; Save copies its galvo section into the workbench's
+  // calibration file, so nothing there changes before the user saves.
+  std::filesystem::path solved_file;
+  std::vector<Pose> display_boards;  // T_cam_board per pose, for the 3D view only
+  bool saved = false;
+};
+
+}  // namespace stria::gui

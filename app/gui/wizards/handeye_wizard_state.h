@@ -1,0 +1,30 @@
+#pragma once
+// What the hand-eye wizard's pages share: the choices of the setup page, the captures, and the
+// last solve. The wizard owns one; each page reads and writes the parts it is about.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/gui/wizards/handeye_captures.h"
+#include "core/handeye/problem.h"
+#include "core/ops/calibrate_handeye.h"
+
+namespace stria::gui {
+
+struct HandEyeWizardState {
+  // Setup page.
+  handeye::Setup setup = handeye::Setup::EyeToHand;
+  std::filesystem::path session;
+  std::filesystem::path tool_board;  // the mount drawing in the session; empty: no tool frame
+  // Capture page.
+  std::vector<HandEyeCapture> captures;
+  // Solve page: the last solve and the method to save (linear | shah | li | refined).
+  std::optional<ops::CalibrateHandEyeResult> result;
+  std::filesystem::path preview;  // the calibration file that solve wrote (a temporary file)
+  std::string method = "refined";
+  // Results page.
+  bool saved = false;
+};
+
+}  // namespace stria::gui

@@ -1,0 +1,96 @@
+#pragma once
+// The workbench's state, shared by the main window, docks, wizards and dialogs: the devices
+// (the virtual rig by default), the project (session folder, calibration file, rig), the current
+// cloud and located target, the taught targets, and the log. It holds no method logic: every
+// computation is a core/ops call made by whoever needs it.
+#include <QObject>
+#include <QString>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "core/devices/virtual_cell.h"
+#include "core/io/calibration_file.h"
+#include "core/ops/capture.h"
+#include "core/scan/cloud.h"
+#include "core/sim/rig.h"
+
+namespace stria::gui {
+
+enum class LogLevel { Debug, Info, Warning, Error };
+
+// A target the user taught (by clicking) or located: a frame in base (or cam without hand-eye).
+struct TaughtTarget {
+  QString name;
+  Pose T_target = Pose::Identity();
+  std::string frame = "base";  // frame of T_target: base or cam
+  QString source;              // "pick (123.4, 5.6, 789.0) on scan_000", "prism vertex"
+};
+
+class Workbench : public QObject {
+  Q_OBJECT
+ public:
+  explicit Workbench(QObject* parent = nullptr);
+  ~Workbench() override;
+
+  // Devices. The virtual rig is the default backend (issue: real devices come with core/devices).
+  void useVirtualRig(const sim::Rig& rig, const devices::VirtualCellOptions& options = {});
+  devices::VirtualCell* virtualCell() const { return cell_.get(); }
+  ops::CaptureDevices devices() const;
+  bool hasDevices() const { return cell_ != nullptr; }
+  QString backendName() const;
+  const sim::Rig* rig() const { return rig_ ? &*rig_ : nullptr; }  // nominal robot, board spec
+
+  // Project: where captures go and which calibration file the steps read and write.
+  std::filesystem::path sessionDir() const { return session_; }
+  void setSessionDir(const std::filesystem::path& dir);
+  std::filesystem::path calibrationFile() const { return calib_; }
+  void setCalibrationFile(const std::filesystem::path& file);
+  std::string boardSpec() const { return board_spec_; }
+  void setBoardSpec(const std::string& spec);
+  // The calibration file as last read (nullopt when missing or unreadable; the reason is logged).
+  const std::optional<RigCalibration>& calibration() const { return calibration_; }
+  // Re-reads the calibration file (after a wizard saved it) and tells everyone.
+  void reloadCalibration();
+
+  // The cloud on show (from the scan dialog or File > Open cloud) and where it is on disk.
+  void setCloud(const OrganizedCloud& cloud, const std::filesystem::path& file);
+  const OrganizedCloud* cloud() const { return cloud_ ? &*cloud_ : nullptr; }
+  std::filesystem::path cloudFile() const { return cloud_file_; }
+
+  // Taught targets (the teach list); saved with the project.
+  const std::vector<TaughtTarget>& targets() const { return targets_; }
+  void addTarget(const TaughtTarget& target);
+  void renameTarget(int index, const QString& name);
+  void removeTarget(int index);
+  void setTargets(std::vector<TaughtTarget> targets);
+
+  void log(LogLevel level, const QString& text);
+  // Everything logged so far (a log view opened later shows the start-up messages too).
+  const std::vector<std::pair<LogLevel, QString>>& logHistory() const { return log_history_; }
+
+ signals:
+  void devicesChanged();
+  void projectChanged();
+  void calibrationChanged();
+  void cloudChanged();
+  void targetsChanged();
+  void logMessage(stria::gui::LogLevel level, const QString& text);
+
+ private:
+  std::optional<sim::Rig> rig_;
+  std::unique_ptr<devices::VirtualCell> cell_;
+  std::filesystem::path session_, calib_, cloud_file_;
+  std::string board_spec_;
+  std::optional<RigCalibration> calibration_;
+  std::optional<OrganizedCloud> cloud_;
+  std::vector<TaughtTarget> targets_;
+  std::vector<std::pair<LogLevel, QString>> log_history_;
+};
+
+// "12.345" with `decimals`; shared by every panel so numbers look the same everywhere.
+QString number(double value, int decimals = 3);
+
+}  // namespace stria::gui
+
+Q_DECLARE_METATYPE(stria::gui::LogLevel)

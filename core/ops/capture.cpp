@@ -1,0 +1,225 @@
+#include "core/ops/capture.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "core/io/atomic_write.h"
+#include "core/io/calibration_file.h"
+#include "core/io/laser_capture.h"
+#include "stria/version.h"
+
+namespace stria::ops {
+namespace fs = std::filesystem;
+
+namespace {
+
+devices::Camera& requireCamera(const CaptureDevices& d, const char* what) {
+  if (!d.camera) throw std::invalid_argument(std::string(what) + ": no camera connected");
+  return *d.camera;
+}
+
+std::optional<RobotPoseRecord> robotPose(devices::Robot* robot, const char* what) {
+  if (!robot) return std::nullopt;
+  const devices::RobotStatus st = robot->status();
+  if (!st.connected)
+    throw std::runtime_error(std::string(what) + ": the robot is disconnected; no pose to store");
+  if (st.moving)
+    throw std::runtime_error(std::string(what) +
+                             ": the robot is moving; capture when it stands still");
+  RobotPoseRecord rec;
+  rec.convention = robot->convention();
+  rec.T_base_flange = st.T_base_flange;
+  for (Eigen::Index i = 0; i < st.joints.size(); ++i)
+    rec.joints_deg.push_back(st.joints[i] * 180.0 / M_PI);
+  return rec;
+}
+
+// Restores exposure and switches the laser off when a capture ends in any way.
+struct LaserCaptureGuard {
+  devices::Camera& camera;
+  devices::Laser& laser;
+  double exposure_us;
+  ~LaserCaptureGuard() {
+    try {
+      laser.setOn(false);
+      camera.setExposureUs(exposure_us);
+    } catch (...) {  // a lost device must not hide the original error
+    }
+  }
+};
+
+CapturedImage captureImageWithPose(const CaptureDevices& d, const fs::path& folder,
+                                   const std::string& prefix, bool need_robot, const char* what) {
+  devices::Camera& camera = requireCamera(d, what);
+  if (need_robot && !d.robot)
+    throw std::invalid_argument(std::string(what) + ": no robot connected");
+  CapturedImage out;
+  // Pose first: a moving or lost robot refuses before an image is written.
+  out.flange = robotPose(d.robot, what);
+  fs::create_directories(folder);
+  out.name = viewName(prefix.c_str(), nextCaptureIndex(folder, prefix));
+  out.pixels = camera.grab().image;
+  out.image = folder / (out.name + ".png");
+  writeImageAtomic(out.image, out.pixels);
+  if (out.flange) writeRobotPose(folder / (out.name + ".yaml"), *out.flange);
+  return out;
+}
+
+}  // namespace
+
+SessionInfo openCaptureSession(const fs::path& session, const CaptureDevices& d,
+                               const std::string& board_spec) {
+  devices::Camera& camera = requireCamera(d, "capture");
+  // Compared by meaning, not spelling: chessboard:11x8:25 and chessboard:11x8:25.0 are one board.
+  // An unusable spec is refused here, before a session is made with it.
+  std::optional<BoardSpec> wanted;
+  if (!board_spec.empty()) wanted = BoardSpec::parse(board_spec);
+  if (fs::exists(session / session_files::kInfo)) {
+    SessionInfo info = readSessionInfo(session);
+    if (wanted && !info.board.empty() && sessionBoard(session) != *wanted)
+      throw std::invalid_argument("capture: session '" + session.string() +
+                                  "' was taken with board " + info.board + ", not " + board_spec +
+                                  "; start a new session for another board");
+    const cv::Size size = camera.size();
+    if (info.image_width != size.width || info.image_height != size.height)
+      throw std::invalid_argument("capture: session '" + session.string() + "' has " +
+                                  std::to_string(info.image_width) + "x" +
+                                  std::to_string(info.image_height) + " images, the camera gives " +
+                                  std::to_string(size.width) + "x" + std::to_string(size.height));
+    return info;
+  }
+  fs::create_directories(session);
+  SessionInfo info;
+  info.software_version = kVersion;
+  info.created_at = utcNowIso8601();
+  info.source = camera.description();
+  if (d.robot) info.source += ", " + d.robot->description();
+  info.board = wanted ? wanted->toString() : std::string();
+  info.image_width = camera.size().width;
+  info.image_height = camera.size().height;
+  info.bit_depth = camera.bitDepth();
+  info.robot_convention = d.robot ? d.robot->convention() : "";
+  writeSessionInfo(session, info);
+  return info;
+}
+
+int nextCaptureIndex(const fs::path& folder, const std::string& prefix) {
+  int next = 0;
+  if (!fs::is_directory(folder)) return 0;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    const std::string stem = entry.path().stem().string();
+    if (stem.rfind(prefix + "_", 0) != 0) continue;
+    try {
+      size_t used = 0;
+      const int n = std::stoi(stem.substr(prefix.size() + 1), &used);
+      if (used == stem.size() - prefix.size() - 1) next = std::max(next, n + 1);
+    } catch (const std::exception&) {
+    }
+  }
+  return next;
+}
+
+CapturedImage captureCameraView(const CaptureDevices& d, const fs::path& session) {
+  return captureImageWithPose(d, session / session_files::kCameraDir, "view", false,
+                              "capture camera view");
+}
+
+CapturedImage captureHandEyePose(const CaptureDevices& d, const fs::path& session) {
+  return captureImageWithPose(d, session / "handeye", "pose", true, "capture hand-eye pose");
+}
+
+fs::path captureGalvoPose(const CaptureDevices& d, const fs::path& session,
+                          const GalvoPosePlan& plan, const Progress& progress) {
+  const char* what = "capture galvo pose";
+  devices::Camera& camera = requireCamera(d, what);
+  if (!d.galvo || !d.laser)
+    throw std::invalid_argument("capture galvo pose: needs the galvo and laser");
+  if (plan.voltages.size() < 2)
+    throw std::invalid_argument("capture galvo pose: needs >= 2 voltages");
+  for (double u : plan.voltages) devices::checkVoltage(u, d.galvo->voltageRange());
+  if (!(plan.laser_exposure_factor > 0))
+    throw std::invalid_argument("capture galvo pose: laser_exposure_factor must be > 0");
+  const auto flange = robotPose(d.robot, what);
+  const fs::path galvo_dir = session / kGalvoDir;
+  const fs::path dir = galvo_dir / viewName("pose", nextCaptureIndex(galvo_dir, "pose"));
+  fs::create_directories(dir);
+  if (flange) writeRobotPose(dir / "pose.yaml", *flange);
+  LaserCaptureGuard guard{camera, *d.laser, camera.exposureUs()};
+  d.laser->setOn(false);
+  LaserCaptureIndex index;
+  index.exposure = plan.laser_exposure_factor;
+  index.laser_off = "laser_off.png";
+  index.laser_off_exposure = 1.0;
+  writeImageAtomic(dir / index.laser_off, camera.grab().image);
+  writeLaserCaptureIndex(dir / kGalvoIndexFile, index);
+  camera.setExposureUs(guard.exposure_us * plan.laser_exposure_factor);
+  d.laser->setOn(true);
+  for (size_t i = 0; i < plan.voltages.size(); ++i) {
+    reportProgress(progress, static_cast<double>(i) / plan.voltages.size(),
+                   dir.filename().string() + ": U = " + std::to_string(plan.voltages[i]) + " V");
+    d.galvo->setVoltage(plan.voltages[i]);
+    const std::string file = laserImageName(plan.voltages[i]);
+    writeImageAtomic(dir / file, camera.grab().image);
+    index.voltages.push_back(plan.voltages[i]);
+    index.files.push_back(file);
+    writeLaserCaptureIndex(dir / kGalvoIndexFile, index);
+  }
+  reportProgress(progress, 1.0, dir.filename().string() + " captured");
+  return dir;
+}
+
+fs::path captureScanSweep(const CaptureDevices& d, const fs::path& session,
+                          const ScanSweepPlan& plan, const Progress& progress,
+                          const std::function<void(int, double, const cv::Mat&)>& on_frame,
+                          const std::function<void(const cv::Mat&)>& on_laser_off) {
+  const char* what = "capture scan";
+  devices::Camera& camera = requireCamera(d, what);
+  if (!d.galvo || !d.laser) throw std::invalid_argument("capture scan: needs the galvo and laser");
+  if (plan.steps < 2) throw std::invalid_argument("capture scan: steps must be >= 2");
+  devices::checkVoltage(plan.from_volts, d.galvo->voltageRange());
+  devices::checkVoltage(plan.to_volts, d.galvo->voltageRange());
+  if (!(plan.exposure_factor > 0))
+    throw std::invalid_argument("capture scan: exposure_factor must be > 0");
+  const fs::path scan_dir = session / kScanDir;
+  const std::string name =
+      plan.name.empty() ? viewName("scan", nextCaptureIndex(scan_dir, "scan")) : plan.name;
+  const fs::path dir = scan_dir / name;
+  if (fs::exists(dir / kScanIndexFile))
+    throw std::invalid_argument("capture scan: '" + dir.string() +
+                                "' already holds a sweep; choose another name");
+  fs::create_directories(dir);
+  LaserCaptureGuard guard{camera, *d.laser, camera.exposureUs()};
+  camera.setExposureUs(guard.exposure_us * plan.exposure_factor);
+  LaserCaptureIndex index;
+  index.exposure = plan.exposure_factor;
+  if (plan.laser_off_frame) {
+    d.laser->setOn(false);
+    index.laser_off = "laser_off.png";
+    index.laser_off_exposure = plan.exposure_factor;
+    const cv::Mat off = camera.grab().image;
+    writeImageAtomic(dir / index.laser_off, off);
+    if (on_laser_off) on_laser_off(off);
+  }
+  writeLaserCaptureIndex(dir / kScanIndexFile, index);
+  d.laser->setOn(true);
+  for (int i = 0; i < plan.steps; ++i) {
+    const double u = plan.from_volts + (plan.to_volts - plan.from_volts) * i / (plan.steps - 1);
+    reportProgress(progress, static_cast<double>(i) / plan.steps,
+                   "scan frame " + std::to_string(i + 1) + " of " + std::to_string(plan.steps));
+    d.galvo->setVoltage(u);
+    const cv::Mat image = camera.grab().image;
+    char file[32];
+    std::snprintf(file, sizeof file, "frame_%04d.png", i);
+    writeImageAtomic(dir / file, image);
+    index.voltages.push_back(u);
+    index.files.push_back(file);
+    writeLaserCaptureIndex(dir / kScanIndexFile, index);
+    if (on_frame) on_frame(i, u, image);
+  }
+  reportProgress(progress, 1.0, name + " captured");
+  return dir;
+}
+
+}  // namespace stria::ops
