@@ -2,7 +2,7 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
-    <name>stria::gui</name>
+    <name>stria::gui::BoardPrintout</name>
     <message>
         <location filename="../app/gui/wizards/board_printout.cpp" line="+67"/>
         <source>Stria calibration board %1: %2 x %3 inner corners, %4 mm squares</source>
@@ -24,7 +24,7 @@
         <translation>校验标尺：实测必须为 100 mm。请按 100% 比例打印（不要选“适合页面”）。</translation>
     </message>
     <message>
-        <location line="+92"/>
+        <location line="+98"/>
         <source>Print at 100 % scale; the check bar must measure 100 mm.</source>
         <translation>请按 100% 比例打印；校验标尺必须实测为 100 mm。</translation>
     </message>
@@ -323,7 +323,7 @@
 <context>
     <name>stria::gui::CameraCapturePage</name>
     <message>
-        <location filename="../app/gui/wizards/camera_capture_page.cpp" line="+36"/>
+        <location filename="../app/gui/wizards/camera_capture_page.cpp" line="+33"/>
         <source>Capture views</source>
         <translation>采集视图</translation>
     </message>
@@ -403,33 +403,12 @@
         <translation>让机器人停在当前位置（Esc）</translation>
     </message>
     <message>
-        <location line="+17"/>
-        <source>Captured views</source>
-        <translation>已采集的视图</translation>
-    </message>
-    <message>
-        <location line="+15"/>
-        <source>Delete</source>
-        <translation>删除</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Moves the selected views to the session&apos;s trash folder</source>
-        <translation>将选中的视图移到会话的回收文件夹</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <location line="+383"/>
-        <source>Undo delete</source>
-        <translation>撤销删除</translation>
-    </message>
-    <message>
-        <location line="-368"/>
+        <location line="+25"/>
         <source>Camera: %1</source>
         <translation>相机：%1</translation>
     </message>
     <message>
-        <location line="+59"/>
+        <location line="+57"/>
         <source>No camera connected: the views on disk can be solved.</source>
         <translation>未连接相机：可以对磁盘上的视图求解。</translation>
     </message>
@@ -470,7 +449,7 @@
         <translation>已采集相机视图 %1</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+53"/>
         <source>no board</source>
         <translation>无标定板</translation>
     </message>
@@ -480,7 +459,7 @@
         <translation>%1 px</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+27"/>
         <source>Robot motion</source>
         <translation>机器人运动</translation>
     </message>
@@ -502,22 +481,6 @@ Allow robot motion for this wizard?</source>
         <location line="+12"/>
         <source>The board is not detected now: bring it fully into view first (jog the robot, or Present board on the virtual rig).</source>
         <translation>当前未检测到标定板：请先使其完整进入视野（点动机器人，或在虚拟装置上使用“展示标定板”）。</translation>
-    </message>
-    <message>
-        <location line="+31"/>
-        <location line="+16"/>
-        <source>Delete views</source>
-        <translation>删除视图</translation>
-    </message>
-    <message>
-        <location line="-15"/>
-        <source>Move %1 to %2? (Undo delete brings them back.)</source>
-        <translation>将 %1 移到 %2？（“撤销删除”可恢复。）</translation>
-    </message>
-    <message>
-        <location line="+22"/>
-        <source>Moved %1 to %2</source>
-        <translation>已将 %1 移到 %2</translation>
     </message>
 </context>
 <context>
@@ -849,6 +812,46 @@ Allow robot motion for this wizard?</source>
     </message>
 </context>
 <context>
+    <name>stria::gui::CameraViewList</name>
+    <message>
+        <location filename="../app/gui/wizards/camera_view_list.cpp" line="+20"/>
+        <source>Captured views</source>
+        <translation>已采集的视图</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Delete</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Moves the selected views to the session&apos;s trash folder</source>
+        <translation>将选中的视图移到会话的回收文件夹</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+127"/>
+        <source>Undo delete</source>
+        <translation>撤销删除</translation>
+    </message>
+    <message>
+        <location line="-30"/>
+        <location line="+13"/>
+        <source>Delete views</source>
+        <translation>删除视图</translation>
+    </message>
+    <message>
+        <location line="-12"/>
+        <source>Move %1 to %2? (Undo delete brings them back.)</source>
+        <translation>将 %1 移到 %2？（“撤销删除”可恢复。）</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Moved %1 to %2</source>
+        <translation>已将 %1 移到 %2</translation>
+    </message>
+</context>
+<context>
     <name>stria::gui::CameraWizard</name>
     <message>
         <location filename="../app/gui/wizards/camera_wizard.cpp" line="+14"/>
@@ -879,10 +882,12 @@ Allow robot motion for this wizard?</source>
         <source>Skew</source>
         <translation>倾斜</translation>
     </message>
-    <message>
+    <message numerus="yes">
         <location line="+23"/>
-        <source>%1 views, %2 % of the image cells seen</source>
-        <translation>%1 个视图，已覆盖 %2 % 的图像单元</translation>
+        <source>%n view(s), %1 % of the image cells seen</source>
+        <translation>
+            <numerusform>%n 个视图，已覆盖 %1 % 的图像单元</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -958,7 +963,7 @@ Allow robot motion for this wizard?</source>
         <translation>向相机展示标定板（虚拟装置）</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Moves the virtual robot so the board faces the camera, as an engineer would jog it before a calibration.</source>
         <translation>移动虚拟机器人使标定板正对相机，就像工程师在标定前点动机器人那样。</translation>
     </message>
@@ -968,7 +973,7 @@ Allow robot motion for this wizard?</source>
         <translation>将机器人停放到视野外（虚拟装置）</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+35"/>
         <source>Device setting refused</source>
         <translation>设备设置被拒绝</translation>
     </message>
@@ -1062,7 +1067,7 @@ The robot moves at reduced speed (at most %2 mm/s). Keep the cell clear. Stop: t
 <context>
     <name>stria::gui::GalvoBoardPresenter</name>
     <message>
-        <location filename="../app/gui/wizards/galvo_board_presenter.cpp" line="+54"/>
+        <location filename="../app/gui/wizards/galvo_board_presenter.cpp" line="+56"/>
         <source>Presenting the board needs the virtual rig; place the board by hand.</source>
         <translation>展示标定板需要虚拟装置；请手动放置标定板。</translation>
     </message>
@@ -1995,7 +2000,7 @@ Move now?</source>
 <context>
     <name>stria::gui::HandEyeCapturePage</name>
     <message>
-        <location filename="../app/gui/wizards/handeye_capture_page.cpp" line="+29"/>
+        <location filename="../app/gui/wizards/handeye_capture_page.cpp" line="+30"/>
         <source>Hand-eye and tool: poses</source>
         <translation>手眼与工具：位姿</translation>
     </message>
@@ -2010,7 +2015,7 @@ Move now?</source>
         <translation>已采集的位姿</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+42"/>
         <source>Cannot analyse %1: %2</source>
         <translation>无法分析 %1：%2</translation>
     </message>
@@ -2110,7 +2115,7 @@ Move now?</source>
         <translation>立即保存图像和机器人位姿（机器人必须静止）</translation>
     </message>
     <message>
-        <location line="+80"/>
+        <location line="+78"/>
         <source>Cannot read the session&apos;s hand-eye captures: %1</source>
         <translation>无法读取会话中的手眼采集数据：%1</translation>
     </message>
@@ -2162,7 +2167,7 @@ Move now?</source>
         <translation>（中心）</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Robot motion</source>
         <translation>机器人运动</translation>
     </message>
@@ -2180,7 +2185,7 @@ Move the robot?</source>
 移动机器人吗？</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
         <source>Present board works on the virtual rig only: jog the robot so the camera sees the whole board, square on, then generate the plan.</source>
         <translation>“展示标定板”仅适用于虚拟装置：请点动机器人，使相机正对并完整看到标定板，然后生成计划。</translation>
     </message>
@@ -2200,7 +2205,7 @@ Move the robot?</source>
         <translation>机器人拒绝了该移动：%1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>Moving the board in front of the camera...</source>
         <translation>正在将标定板移到相机前...</translation>
     </message>
@@ -2215,36 +2220,22 @@ Move the robot?</source>
         <translation>机器人正在移动：请在其静止后再规划。</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+23"/>
         <source>Cannot plan: %1</source>
         <translation>无法规划：%1</translation>
     </message>
-    <message numerus="yes">
-        <location line="+7"/>
-        <source>%n pose(s) planned around the robot&apos;s current pose</source>
-        <translation>
-            <numerusform>已围绕机器人当前位姿规划 %n 个位姿</numerusform>
-        </translation>
+    <message>
+        <location line="+4"/>
+        <source>No planned pose keeps the board in view and is reachable from here: bring the board in front of the camera (Present board, or jog the robot) and plan again.</source>
+        <translation>没有既可达又能使标定板保持在视野内的规划位姿：请将标定板移到相机前（使用“展示标定板”或点动机器人），然后重新规划。</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <source> (refused while planning: %1 unreachable, %2 with the board out of view)</source>
-        <translation>（规划时被拒绝：%1 个不可达，%2 个标定板超出视野）</translation>
-    </message>
-    <message numerus="yes">
-        <location line="+5"/>
-        <source>Where the board sits on the flange is not known yet, so the plan starts with small probing turns; the other %n pose(s) are planned from those captures when they are done.</source>
-        <translation>
-            <numerusform>标定板在法兰上的位置尚未知，因此计划从小幅试探转动开始；其余 %n 个位姿将在这些采集完成后据此规划。</numerusform>
-        </translation>
-    </message>
-    <message>
-        <location line="+5"/>
+        <location line="+4"/>
         <source>Plan ready: press Run plan.</source>
         <translation>计划就绪：请按“执行计划”。</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+7"/>
         <source>Generate a plan first.</source>
         <translation>请先生成计划。</translation>
     </message>
@@ -2259,17 +2250,7 @@ Move the robot?</source>
         <translation>依次移动到各规划位姿</translation>
     </message>
     <message>
-        <location line="+13"/>
-        <source>Measuring the board in the probe captures...</source>
-        <translation>正在试探采集中测量标定板...</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>Plan done: %1 of %2 poses captured.</source>
-        <translation>计划完成：已采集 %1/%2 个位姿。</translation>
-    </message>
-    <message>
-        <location line="+210"/>
+        <location line="+86"/>
         <source>%1: board %2.</source>
         <translation>%1：标定板 %2。</translation>
     </message>
@@ -2279,63 +2260,22 @@ Move the robot?</source>
         <translation>%1：%2（保留在磁盘上；不使用）。</translation>
     </message>
     <message>
-        <location line="-199"/>
-        <source>Moving to pose %1 of %2...</source>
-        <translation>正在移动到位姿 %1/%2...</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location line="-433"/>
         <source>fewer than 3 captures show the board</source>
         <translation>能看到标定板的采集少于 3 次</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Cannot plan the remaining %1 poses: %2</source>
-        <translation>无法规划其余 %1 个位姿：%2</translation>
-    </message>
-    <message>
-        <location line="+10"/>
-        <source>Cannot plan the remaining poses: %1</source>
-        <translation>无法规划其余位姿：%1</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>%1 poses planned from the probes&apos; estimate of the board on the flange (refused: %2 unreachable, %3 with the board out of view).</source>
-        <translation>已根据试探估计的标定板在法兰上的位置规划 %1 个位姿（被拒绝：%2 个不可达，%3 个标定板超出视野）。</translation>
-    </message>
-    <message>
-        <location line="+7"/>
-        <source>No further pose keeps the board in view and is reachable from here.</source>
-        <translation>从此处没有其他既可达又能使标定板保持在视野内的位姿。</translation>
-    </message>
-    <message>
-        <location line="+21"/>
+        <location line="+16"/>
         <source>The board faces the camera. Generate the plan around this pose.</source>
         <translation>标定板已正对相机。请围绕此位姿生成计划。</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+3"/>
         <source>Move failed: %1</source>
         <translation>移动失败：%1</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>Plan pose %1: %2</source>
-        <translation>计划位姿 %1：%2</translation>
-    </message>
-    <message>
-        <location line="+3"/>
-        <source>Stopped after three failed poses in a row: %1</source>
-        <translation>连续三个位姿失败后已停止：%1</translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <location line="+2"/>
-        <source>Stopped.</source>
-        <translation>已停止。</translation>
-    </message>
-    <message>
-        <location line="+10"/>
+        <location line="+339"/>
         <source>A capture is under way.</source>
         <translation>正在进行采集。</translation>
     </message>
@@ -2360,12 +2300,7 @@ Move the robot?</source>
         <translation>采集失败：%1</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>Stopped after three failed poses in a row.</source>
-        <translation>连续三个位姿失败后已停止。</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+4"/>
         <source>Capturing...</source>
         <translation>正在采集...</translation>
     </message>
@@ -2380,7 +2315,7 @@ Move the robot?</source>
         <translation>已采集 %1；正在其中查找标定板...</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+16"/>
         <source>%1 shows no board: moved to %2.</source>
         <translation>%1 中没有标定板：已移到 %2。</translation>
     </message>
@@ -2395,7 +2330,7 @@ Move the robot?</source>
         <translation>标定板不在视野内</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+17"/>
         <source>Wait until the robot and the capture are done before deleting.</source>
         <translation>请等待机器人运动和采集完成后再删除。</translation>
     </message>
@@ -2504,15 +2439,13 @@ Move the robot?</source>
         <source>all %1 pose pairs agree (tolerance %2 deg, %3 mm)</source>
         <translation>全部 %1 个位姿对一致（容差 %2°，%3 mm）</translation>
     </message>
-    <message numerus="yes">
-        <location line="+9"/>
-        <source>%n pair(s) disagree, no single pose to blame</source>
-        <translation>
-            <numerusform>%n 个位姿对不一致，无法归咎于单个位姿</numerusform>
-        </translation>
+    <message>
+        <location line="+8"/>
+        <source>%1 of %2 pairs outside the tolerance (%3); no pose stands out</source>
+        <translation>%2 个位姿对中有 %1 个超出容差（%3）；没有明显异常的单个位姿</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+8"/>
         <source>inconsistent: %1. Delete and capture again (a wrong robot pose, a moved board or a misdetection).</source>
         <translation>不一致：%1。请删除后重新采集（可能是机器人位姿错误、标定板移动或误检测）。</translation>
     </message>
@@ -2523,6 +2456,74 @@ Move the robot?</source>
         <location filename="../app/gui/wizards/handeye_live_panel.cpp" line="+22"/>
         <source>Live image</source>
         <translation>实时图像</translation>
+    </message>
+</context>
+<context>
+    <name>stria::gui::HandEyePlanRunner</name>
+    <message numerus="yes">
+        <location filename="../app/gui/wizards/handeye_plan_runner.cpp" line="+26"/>
+        <source>%n pose(s) planned around the robot&apos;s current pose</source>
+        <translation>
+            <numerusform>已围绕机器人当前位姿规划 %n 个位姿</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source> (refused while planning: %1 unreachable, %2 with the board out of view)</source>
+        <translation>（规划时被拒绝：%1 个不可达，%2 个标定板超出视野）</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>Where the board sits on the flange is not known yet, so the plan starts with small probing turns; the other %n pose(s) are planned from those captures when they are done.</source>
+        <translation>
+            <numerusform>标定板在法兰上的位置尚未知，因此计划从小幅试探转动开始；其余 %n 个位姿将在这些采集完成后据此规划。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>Measuring the board in the probe captures...</source>
+        <translation>正在试探采集中测量标定板...</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Plan done: %1 of %2 poses captured.</source>
+        <translation>计划完成：已采集 %1/%2 个位姿。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Moving to pose %1 of %2...</source>
+        <translation>正在移动到位姿 %1/%2...</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Cannot plan the remaining %1 poses: %2</source>
+        <translation>无法规划其余 %1 个位姿：%2</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Cannot plan the remaining poses: %1</source>
+        <translation>无法规划其余位姿：%1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 poses planned from the probes&apos; estimate of the board on the flange (refused: %2 unreachable, %3 with the board out of view).</source>
+        <translation>已根据试探估计的标定板在法兰上的位置规划 %1 个位姿（被拒绝：%2 个不可达，%3 个标定板超出视野）。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>No further pose keeps the board in view and is reachable from here.</source>
+        <translation>从此处没有其他既可达又能使标定板保持在视野内的位姿。</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Stopped after three failed poses in a row: %1</source>
+        <translation>连续三个位姿失败后已停止：%1</translation>
+    </message>
+    <message>
+        <location line="+61"/>
+        <location line="+2"/>
+        <source>Stopped.</source>
+        <translation>已停止。</translation>
     </message>
 </context>
 <context>
@@ -3276,22 +3277,22 @@ Move the robot?</source>
 <context>
     <name>stria::gui::LogView</name>
     <message>
-        <location filename="../app/gui/log_dock.cpp" line="+15"/>
+        <location filename="../app/gui/log_dock.cpp" line="+16"/>
         <source>debug</source>
         <translation>调试</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>info</source>
         <translation>信息</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>warning</source>
         <translation>警告</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>error</source>
         <translation>错误</translation>
     </message>
@@ -3301,7 +3302,7 @@ Move the robot?</source>
         <translation>显示：</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Debug and above</source>
         <translation>调试及以上</translation>
     </message>
@@ -3316,7 +3317,7 @@ Move the robot?</source>
         <translation>警告和错误</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Errors only</source>
         <translation>仅错误</translation>
     </message>
@@ -3425,7 +3426,7 @@ Move the robot?</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Taught targets</source>
         <translation>示教目标</translation>
     </message>
@@ -3485,12 +3486,12 @@ Move the robot?</source>
         <translation>标定文件(&amp;C)...</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Import camera calibration (rig YAML, OpenCV YAML, ROS camera_info)...</source>
         <translation>导入相机标定(&amp;I) (rig YAML, OpenCV YAML, ROS camera_info)...</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;Export camera calibration (OpenCV YAML, ROS camera_info)...</source>
         <translation>导出相机标定(&amp;E) (OpenCV YAML, ROS camera_info)...</translation>
     </message>
@@ -3625,7 +3626,7 @@ Move the robot?</source>
         <translation>&lt;h3&gt;Stria %1&lt;/h3&gt;&lt;p&gt;线结构光机器人引导工作台：相机标定、振镜激光平面标定、手眼与工具标定、扫描、目标定位和机器人定位。&lt;/p&gt;&lt;p&gt;单位：毫米和度。Stria 不是安全控制器；机器人自身的安全系统必须能够使其停止。&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>no session folder</source>
         <translation>无会话文件夹</translation>
     </message>
@@ -3640,7 +3641,7 @@ Move the robot?</source>
         <translation>未保存的项目</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+69"/>
         <location line="+24"/>
         <source>Open project</source>
         <translation>打开项目</translation>
@@ -3672,7 +3673,7 @@ Move the robot?</source>
         <translation>已保存项目 %1</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Session folder (captures are written here as they are taken)</source>
         <translation>会话文件夹（采集数据随采随写到这里）</translation>
     </message>
@@ -3713,7 +3714,7 @@ Move the robot?</source>
     </message>
     <message>
         <location line="+7"/>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>Export calibration</source>
         <translation>导出标定</translation>
     </message>
@@ -3738,8 +3739,8 @@ Move the robot?</source>
         <translation>已将相机标定导出到 %1</translation>
     </message>
     <message>
-        <location line="+7"/>
         <location line="+8"/>
+        <location line="+7"/>
         <source>Open cloud</source>
         <translation>打开点云</translation>
     </message>
@@ -3750,8 +3751,8 @@ Move the robot?</source>
     </message>
     <message>
         <location line="+14"/>
-        <location line="+3"/>
-        <location line="+7"/>
+        <location line="+4"/>
+        <location line="+6"/>
         <source>Export cloud</source>
         <translation>导出点云</translation>
     </message>
@@ -3771,12 +3772,12 @@ Move the robot?</source>
         <translation>已将点云导出到 %1</translation>
     </message>
     <message>
-        <location filename="../app/gui/main_window_scene.cpp" line="+79"/>
+        <location filename="../app/gui/main_window_scene.cpp" line="+83"/>
         <source>Robot: disconnected</source>
         <translation>机器人：未连接</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Robot %1: %2</source>
         <translation>机器人 %1：%2</translation>
     </message>
@@ -4176,12 +4177,12 @@ Keep clear of the robot. STOP or Esc stops it.</source>
         <translation>开始扫描</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>No devices are connected.</source>
         <translation>未连接任何设备。</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Choose a session folder first (File &gt; Session folder).</source>
         <translation>请先选择会话文件夹（文件 &gt; 会话文件夹）。</translation>
     </message>
@@ -4201,7 +4202,7 @@ Keep clear of the robot. STOP or Esc stops it.</source>
         <translation>正在扫描...</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+49"/>
         <source>%1 frames, %2 valid points of %3; processing %4 frames/s.
 Frames: %5
 Cloud: %6</source>
@@ -4274,7 +4275,7 @@ Cloud: %6</source>
         <translation>平面拟合半径</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>#</source>
         <translation>#</translation>
     </message>
@@ -4327,7 +4328,7 @@ In base: %1, %2, %3 mm</source>
 基坐标系中：%1, %2, %3 mm</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Warning: %1</source>
         <translation>警告：%1</translation>
     </message>
@@ -4347,7 +4348,7 @@ In base: %1, %2, %3 mm</source>
         <translation>%1 mm 范围内的平面拟合：法向量 %2, %3, %4；RMS %5 mm，共 %6 个点</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Plane fit: %1</source>
         <translation>平面拟合：%1</translation>
     </message>
@@ -4679,7 +4680,7 @@ In base: %1, %2, %3 mm</source>
 <context>
     <name>stria::gui::Workbench</name>
     <message>
-        <location filename="../app/gui/workbench.cpp" line="+14"/>
+        <location filename="../app/gui/workbench.cpp" line="+15"/>
         <source>Devices: virtual rig &apos;%1&apos; (%2)</source>
         <translation>设备：虚拟装置“%1”（%2）</translation>
     </message>

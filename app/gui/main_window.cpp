@@ -393,6 +393,7 @@ void MainWindow::onFrame() {
 void MainWindow::runWizard(QWidget* wizard) {
   // One camera user at a time: the live feed pauses while a wizard captures.
   wizard_open_ = true;
+  wizard_ = wizard;
   updateLiveFeed();
   wizard->setAttribute(Qt::WA_DeleteOnClose);
   connect(wizard, &QObject::destroyed, this, [this] {

@@ -45,6 +45,7 @@ class MainWindow : public QMainWindow {
   ScanDialog* scanDialog() const;
   QAction* action(const QString& name) const;  // menu actions by objectName, for tests and tour
   LiveFeed* liveFeed() const { return feed_; }
+  QWidget* currentWizard() const { return wizard_; }  // the open calibration wizard, if any
   void openProjectFileForStartup(const QString& file) { openProjectFile(file); }
 
  public slots:
@@ -105,6 +106,7 @@ class MainWindow : public QMainWindow {
   std::map<QString, QAction*> actions_;
   QString project_file_;
   bool wizard_open_ = false;
+  QPointer<QWidget> wizard_;
   std::optional<Pose> located_target_;  // display frame
 };
 

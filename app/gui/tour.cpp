@@ -49,6 +49,12 @@ void Tour::start() {
 }
 
 void Tour::poll() {
+  // processEvents() below would re-enter through the timer and skip steps.
+  if (in_poll_) return;
+  struct Guard {
+    bool& flag;
+    ~Guard() { flag = false; }
+  } guard{in_poll_ = true};
   Step& step = steps_[current_];
   const qint64 elapsed = QDateTime::currentMSecsSinceEpoch() - step_started_;
   if (!step.done()) {

@@ -50,6 +50,7 @@ class Tour : public QObject {
   qint64 step_started_ = 0;
   QTimer* timer_;
   bool failed_ = false;
+  bool in_poll_ = false;
 };
 
 }  // namespace stria::gui

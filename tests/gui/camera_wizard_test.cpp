@@ -402,6 +402,16 @@ TEST(CameraWizard, CapturesWithTheRobotPlanSolvesAndSaves) {
   grab(wizard, "capture_planned");
   phase("planned");
 
+  // Esc (reject) while the robot moves stops it and keeps the wizard open.
+  devices::Robot& robot = workbench.virtualCell()->robot();
+  capture.runPlan();
+  ASSERT_TRUE(waitUntil([&] { return robot.status().moving; }, 20000));
+  wizard.reject();
+  EXPECT_FALSE(capture.robotBusy());
+  EXPECT_FALSE(robot.status().moving);
+  EXPECT_TRUE(wizard.isVisible());
+  EXPECT_EQ(capture.viewCount(), 1);
+
   // Run: one view per station, each written as it is taken.
   capture.runPlan();
   ASSERT_TRUE(waitUntil([&] { return !capture.robotBusy(); }, 150000)) << "plan did not finish";

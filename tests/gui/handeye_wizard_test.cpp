@@ -231,6 +231,12 @@ TEST(HandEyeWizard, ResumesFromTheSessionsCaptures) {
   so.scan_steps = 0;
   ops::simulate(so);
   f.workbench.setSessionDir(session);
+  // One pose file off by 1 deg and 3 mm (as a mistyped or mis-synchronised robot pose would be).
+  RobotPoseRecord bad = readRobotPose(session / "handeye" / "pose_005.yaml");
+  bad.T_base_flange.linear() =
+      Eigen::AngleAxisd(1 * kDeg, Eigen::Vector3d::UnitX()).matrix() * bad.T_base_flange.linear();
+  bad.T_base_flange.translation() += Eigen::Vector3d(3, 0, 0);
+  writeRobotPose(session / "handeye" / "pose_005.yaml", bad);
 
   HandEyeWizard w(f.workbench);
   w.show();
@@ -242,16 +248,20 @@ TEST(HandEyeWizard, ResumesFromTheSessionsCaptures) {
   EXPECT_EQ(w.capturedPoses(), 9);
   EXPECT_EQ(w.capturePage()->checks().usable, 9);
   EXPECT_TRUE(w.capturePage()->checks().estimate);
-  EXPECT_TRUE(w.capturePage()->checksPanel()->consistencyText().contains("agree"))
+  // The consistency check names the bad pose.
+  EXPECT_EQ(w.capturePage()->checks().inconsistent_poses, std::vector<std::string>{"pose_005"});
+  EXPECT_TRUE(w.capturePage()->checksPanel()->consistencyText().contains("pose_005"))
       << w.capturePage()->checksPanel()->consistencyText().toStdString();
   shoot(w, "resume");
 
-  // Delete moves the files to the trash and the pose out of the list.
-  w.capturePage()->deleteCapture("pose_003");
+  // Delete moves the files to the trash and the pose out of the list; the rest agree.
+  w.capturePage()->deleteCapture("pose_005");
   EXPECT_EQ(w.capturedPoses(), 8);
-  EXPECT_FALSE(fs::exists(session / "handeye" / "pose_003.png"));
-  EXPECT_TRUE(fs::exists(session / "trash" / "handeye" / "pose_003.png"));
-  EXPECT_TRUE(fs::exists(session / "trash" / "handeye" / "pose_003.yaml"));
+  EXPECT_FALSE(fs::exists(session / "handeye" / "pose_005.png"));
+  EXPECT_TRUE(fs::exists(session / "trash" / "handeye" / "pose_005.png"));
+  EXPECT_TRUE(fs::exists(session / "trash" / "handeye" / "pose_005.yaml"));
+  EXPECT_TRUE(w.capturePage()->checks().inconsistent_poses.empty());
+  EXPECT_FALSE(w.capturePage()->checksPanel()->consistencyText().contains("pose_005"));
 
   // With captures known, a new plan is aimed from their estimate: every pose at once, no probes.
   w.setMotionConfirmed(true);

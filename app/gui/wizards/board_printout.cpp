@@ -16,9 +16,8 @@ constexpr double kMinWidthMm = 130;     // room for the caption and the 100 mm b
 constexpr double kPrinterMarginMm = 8;  // what most printers cannot reach
 constexpr double kPdfDpi = 1200;
 
-QString tr(const char* text) {
-  return QCoreApplication::translate("stria::gui::BoardPrintout", text);
-}
+// Texts are translated with the literal context "stria::gui::BoardPrintout" (free functions have
+// no class for tr(); lupdate reads the literal).
 
 double circleRadius(const BoardSpec& b) { return 0.3 * b.spacing_mm; }  // as the virtual rig's
 
@@ -64,19 +63,24 @@ QString specCaption(const BoardSpec& b) {
   const QString spacing = QString::number(b.spacing_mm, 'g', 6);
   switch (b.type) {
     case BoardType::Chessboard:
-      return tr("Stria calibration board %1: %2 x %3 inner corners, %4 mm squares")
+      return QCoreApplication::translate(
+                 "stria::gui::BoardPrintout",
+                 "Stria calibration board %1: %2 x %3 inner corners, %4 mm squares")
           .arg(spec)
           .arg(b.cols)
           .arg(b.rows)
           .arg(spacing);
     case BoardType::Circles:
-      return tr("Stria calibration board %1: %2 x %3 circles, %4 mm apart")
+      return QCoreApplication::translate("stria::gui::BoardPrintout",
+                                         "Stria calibration board %1: %2 x %3 circles, %4 mm apart")
           .arg(spec)
           .arg(b.cols)
           .arg(b.rows)
           .arg(spacing);
     case BoardType::AsymmetricCircles:
-      return tr("Stria calibration board %1: asymmetric grid of %2 x %3 circles, %4 mm spacing")
+      return QCoreApplication::translate(
+                 "stria::gui::BoardPrintout",
+                 "Stria calibration board %1: asymmetric grid of %2 x %3 circles, %4 mm spacing")
           .arg(spec)
           .arg(b.cols)
           .arg(b.rows)
@@ -101,8 +105,10 @@ void paintCaption(QPainter& p, const BoardSpec& b, QPointF top_left, double widt
     p.drawLine(QPointF(x, bar.y() - (i % 5 == 0 ? 2.0 : 1.0)), QPointF(x, bar.y() + 2.5));
   }
   drawTextMm(p, QRectF(bar + QPointF(0, 3), QSizeF(width, 5)),
-             tr("Check bar: must measure 100 mm. Print at 100 % (no \"fit to page\")."), 3,
-             Qt::AlignLeft | Qt::AlignVCenter);
+             QCoreApplication::translate(
+                 "stria::gui::BoardPrintout",
+                 "Check bar: must measure 100 mm. Print at 100 % (no \"fit to page\")."),
+             3, Qt::AlignLeft | Qt::AlignVCenter);
 }
 
 // Plate at (0, 0), caption below it; painter in mm.
@@ -110,6 +116,12 @@ void paintPrintout(QPainter& p, const BoardSpec& b) {
   p.fillRect(QRectF(QPointF(0, 0), printoutSize(b)), Qt::white);
   paintBoardPlate(p, b);
   const BoardPlate plate = boardPlate(b);
+  // A light hairline at the plate's edge to cut along (outside the quiet zone).
+  QPen cut(QColor(190, 190, 190));
+  cut.setWidthF(0.2);
+  p.setPen(cut);
+  p.setBrush(Qt::NoBrush);
+  p.drawRect(QRectF(QPointF(0, 0), plate.size_mm));
   paintCaption(p, b, QPointF(0, plate.size_mm.height()), printoutSize(b).width());
 }
 
@@ -193,7 +205,8 @@ void saveBoardSvg(const QString& path, const BoardSpec& b) {
   QSvgGenerator svg;
   svg.setFileName(path);
   svg.setTitle(specCaption(b));
-  svg.setDescription(tr("Print at 100 % scale; the check bar must measure 100 mm."));
+  svg.setDescription(QCoreApplication::translate(
+      "stria::gui::BoardPrintout", "Print at 100 % scale; the check bar must measure 100 mm."));
   // 254 dpi = 10 units per mm for the width/height attributes (whole units); the drawing itself
   // is in mm through the view box.
   svg.setResolution(254);

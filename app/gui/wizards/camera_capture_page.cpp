@@ -1,16 +1,14 @@
 #include "app/gui/wizards/camera_capture_page.h"
 
+#include "app/gui/confirm.h"
+
 #include <QCheckBox>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
-#include <QIcon>
 #include <QLabel>
-#include <QListWidget>
 #include <QMessageBox>
-#include <QPixmap>
 #include <QPushButton>
-#include <QScrollBar>
 #include <QSpinBox>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -18,6 +16,7 @@
 #include "app/gui/live_feed.h"
 #include "app/gui/task.h"
 #include "app/gui/wizards/camera_plan_runner.h"
+#include "app/gui/wizards/camera_view_list.h"
 #include "app/gui/wizards/camera_wizard.h"
 #include "app/gui/wizards/coverage_meter.h"
 #include "app/gui/workbench.h"
@@ -101,35 +100,11 @@ CameraCapturePage::CameraCapturePage(CameraWizard& wizard) : wizard_(wizard) {
   top->addLayout(left, 3);
   top->addLayout(right, 1);
 
-  auto* views_box = new QGroupBox(tr("Captured views"), this);
-  list_ = new QListWidget(views_box);
-  list_->setViewMode(QListView::IconMode);
-  const QSize icon(BoardDetector::kThumbnailWidth, BoardDetector::kThumbnailWidth * 4 / 5);
-  list_->setIconSize(icon);
-  // Fixed cells: thumbnails arrive after their items (detected off the GUI thread).
-  list_->setGridSize(icon + QSize(12, 2 * fontMetrics().height() + 10));
-  list_->setUniformItemSizes(true);
-  list_->setResizeMode(QListView::Adjust);
-  list_->setMovement(QListView::Static);
-  list_->setFlow(QListView::LeftToRight);
-  list_->setWrapping(false);
-  list_->setSelectionMode(QAbstractItemView::ExtendedSelection);
-  list_->setFixedHeight(list_->gridSize().height() +
-                        list_->horizontalScrollBar()->sizeHint().height() + 8);
-  delete_ = new QPushButton(tr("Delete"), views_box);
-  delete_->setToolTip(tr("Moves the selected views to the session's trash folder"));
-  undo_button_ = new QPushButton(tr("Undo delete"), views_box);
-  auto* views_layout = new QHBoxLayout(views_box);
-  views_layout->addWidget(list_, 1);
-  auto* views_buttons = new QVBoxLayout;
-  views_buttons->addWidget(delete_);
-  views_buttons->addWidget(undo_button_);
-  views_buttons->addStretch();
-  views_layout->addLayout(views_buttons);
+  views_ = new CameraViewList(wizard_.workbench(), this);
 
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(top, 1);
-  layout->addWidget(views_box);
+  layout->addWidget(views_);
 
   connect(feed_, &LiveFeed::frameReady, this, &CameraCapturePage::onFrame);
   connect(feed_, &LiveFeed::failed, this, [this](const QString& error) {
@@ -144,9 +119,8 @@ CameraCapturePage::CameraCapturePage(CameraWizard& wizard) : wizard_(wizard) {
   connect(generate_, &QPushButton::clicked, this, &CameraCapturePage::generateViews);
   connect(run_, &QPushButton::clicked, this, &CameraCapturePage::runPlan);
   connect(stop_, &QPushButton::clicked, this, &CameraCapturePage::stopRobot);
-  connect(delete_, &QPushButton::clicked, this, &CameraCapturePage::deleteSelected);
-  connect(undo_button_, &QPushButton::clicked, this, &CameraCapturePage::undoDelete);
-  connect(list_, &QListWidget::itemSelectionChanged, this, &CameraCapturePage::updateButtons);
+  connect(views_, &CameraViewList::removed, this, &CameraCapturePage::onViewsRemoved);
+  connect(views_, &CameraViewList::restored, this, &CameraCapturePage::onViewsRestored);
   connect(runner_, &CameraPlanRunner::statusChanged, this,
           [this](const QString& text) { showStatus(plan_status_, text, false); });
   connect(runner_, &CameraPlanRunner::failed, this, [this](const QString& error) {
@@ -182,9 +156,8 @@ void CameraCapturePage::initializePage() {
   detector_->setBoard(wizard_.board());
   runner_->setRobot(devices.robot);
   runner_->setBoard(wizard_.board(), image_size_);
-  list_->clear();
-  views_.clear();
-  trash_batches_.clear();
+  views_->setSession(wizard_.sessionDir());
+  captured_.clear();
   previous_live_.clear();
   last_live_.reset();
   // Resume: what the session already holds is listed and used.
@@ -203,12 +176,12 @@ void CameraCapturePage::cleanupPage() {
 }
 
 bool CameraCapturePage::isComplete() const {
-  return views_.size() >= 3 && !runner_->busy() && !capturing();
+  return captured_.size() >= 3 && !runner_->busy() && !capturing();
 }
 
 QStringList CameraCapturePage::viewNames() const {
   QStringList names;
-  for (const auto& [name, view] : views_) names << qstr(name);
+  for (const auto& [name, view] : captured_) names << qstr(name);
   return names;
 }
 
@@ -217,7 +190,7 @@ bool CameraCapturePage::robotBusy() const { return runner_->busy(); }
 int CameraCapturePage::plannedViewCount() const { return static_cast<int>(runner_->plan().size()); }
 
 bool CameraCapturePage::viewsDetected() const {
-  for (const auto& [name, view] : views_)
+  for (const auto& [name, view] : captured_)
     if (!view.detected) return false;
   return true;
 }
@@ -262,7 +235,7 @@ void CameraCapturePage::maybeAutoCapture(const LiveDetection& d) {
   devices::Robot* robot = wizard_.workbench().devices().robot;
   if (robot && robot->status().moving) return;
   std::vector<ViewParameters> captured;
-  for (const auto& [name, view] : views_)
+  for (const auto& [name, view] : captured_)
     if (!view.corners.empty())
       captured.push_back(viewParameters(view.corners, wizard_.board(), d.image_size));
   if (!isNewView(viewParameters(d.detection.points, wizard_.board(), d.image_size), captured))
@@ -321,45 +294,31 @@ void CameraCapturePage::onCaptured(bool ok, const QString& error, const std::str
 
 void CameraCapturePage::addView(const std::string& name, const fs::path& image,
                                 const std::vector<cv::Point2f>& corners) {
-  View& v = views_[name];
+  View& v = captured_[name];
   v.image = image;
   v.corners = corners;
   v.detected = false;
-  if (!v.item) {
-    v.item = new QListWidgetItem(qstr(name));
-    v.item->setData(Qt::UserRole, qstr(name));
-    v.item->setToolTip(qstr(image.string()));
-    v.item->setTextAlignment(Qt::AlignHCenter);
-    QPixmap placeholder(list_->iconSize());  // until the image is read and detected
-    placeholder.fill(palette().color(QPalette::Mid));
-    v.item->setIcon(QIcon(placeholder));
-    // Keep the list in name order (captures are numbered).
-    int row = 0;
-    while (row < list_->count() && list_->item(row)->data(Qt::UserRole).toString() < qstr(name))
-      ++row;
-    list_->insertItem(row, v.item);
-  }
+  views_->addView(qstr(name), qstr(image.string()));
   if (corners.empty()) detector_->detectViewFile(qstr(name), image);
-  list_->scrollToItem(v.item);
   updateCoverage();
 }
 
 void CameraCapturePage::onViewDetection(const ViewDetection& d) {
-  auto it = views_.find(d.name.toStdString());
-  if (it == views_.end()) return;  // deleted meanwhile
+  auto it = captured_.find(d.name.toStdString());
+  if (it == captured_.end()) return;  // deleted meanwhile
   View& v = it->second;
   v.detected = true;
   v.corners = d.detection.found ? d.detection.points : std::vector<cv::Point2f>{};
-  if (!d.thumbnail.isNull()) v.item->setIcon(QIcon(QPixmap::fromImage(d.thumbnail)));
+  views_->setThumbnail(d.name, d.thumbnail);
   if (image_size_.area() == 0) image_size_ = d.image_size;
-  if (!d.readable) v.item->setToolTip(d.error);
+  if (!d.readable) views_->setViewToolTip(d.name, d.error);
   updateViewTexts();
   updateCoverage();
 }
 
 void CameraCapturePage::updateCoverage() {
   std::vector<std::vector<cv::Point2f>> corners;
-  for (const auto& [name, view] : views_) corners.push_back(view.corners);
+  for (const auto& [name, view] : captured_) corners.push_back(view.corners);
   if (image_size_.area() > 0 && wizard_.board().pointCount() > 0)
     coverage_ = captureCoverage(corners, wizard_.board(), image_size_);
   meter_->setCoverage(coverage_, image_size_);
@@ -374,15 +333,14 @@ void CameraCapturePage::updateViewTexts() {
       rms[fs::path(v.name).stem().string()] = v.rms_px;
     for (const std::string& o : r->outliers) outliers.push_back(fs::path(o).stem().string());
   }
-  for (auto& [name, view] : views_) {
+  for (const auto& [name, view] : captured_) {
     QString text = qstr(name);
     bool bad = view.detected && view.corners.empty();
     if (bad) text += QLatin1Char('\n') + tr("no board");
     if (auto it = rms.find(name); it != rms.end())
       text += QLatin1Char('\n') + tr("%1 px").arg(it->second, 0, 'f', 3);
     bad = bad || std::find(outliers.begin(), outliers.end(), name) != outliers.end();
-    view.item->setText(text);
-    view.item->setForeground(bad ? QColor(192, 57, 43) : palette().color(QPalette::Text));
+    views_->setCaption(qstr(name), text, bad);
   }
 }
 
@@ -391,13 +349,13 @@ void CameraCapturePage::updateButtons() {
   const bool busy = runner_->busy();
   const bool camera = wizard_.workbench().devices().camera != nullptr;
   capture_->setEnabled(camera && !capturing());
+  auto_->setEnabled(camera);
   present_->setEnabled(robot && !busy);
   generate_->setEnabled(robot && camera && !busy);
   run_->setEnabled(robot && camera && !busy && !runner_->plan().empty());
   stop_->setEnabled(robot);
-  plan_views_->setEnabled(!busy);
-  delete_->setEnabled(!list_->selectedItems().isEmpty() && !capturing());
-  undo_button_->setEnabled(!trash_batches_.empty());
+  plan_views_->setEnabled(robot && !busy);
+  views_->setDeleteAllowed(!capturing());
 }
 
 void CameraCapturePage::setAutoCapture(bool on) {
@@ -406,12 +364,11 @@ void CameraCapturePage::setAutoCapture(bool on) {
 
 bool CameraCapturePage::confirmMotion() {
   if (motion_confirmed_) return true;
-  const auto answer = QMessageBox::question(
+  motion_confirmed_ = confirm(
       this, tr("Robot motion"),
       tr("The robot will move on its own (at reduced speed). Make sure nobody is inside the "
          "cell and the board is fixed to the tool. Stop robot (or Esc) stops it at once.\n\n"
          "Allow robot motion for this wizard?"));
-  motion_confirmed_ = answer == QMessageBox::Yes;
   return motion_confirmed_;
 }
 
@@ -458,69 +415,27 @@ void CameraCapturePage::stopRobot() {
   updateButtons();
 }
 
-void CameraCapturePage::deleteSelected() {
-  QStringList names;
-  for (QListWidgetItem* item : list_->selectedItems()) names << item->data(Qt::UserRole).toString();
-  if (names.isEmpty()) return;
-  const QString trash = qstr((wizard_.sessionDir() / "trash" / "camera").string());
-  const auto answer = QMessageBox::question(this, tr("Delete views"),
-                                            tr("Move %1 to %2? (Undo delete brings them back.)")
-                                                .arg(names.join(QStringLiteral(", ")), trash));
-  if (answer != QMessageBox::Yes) return;
-  std::vector<TrashedFile> batch;
-  for (const QString& name : names) {
-    try {
-      const auto moved = moveViewToTrash(wizard_.sessionDir(), name.toStdString());
-      batch.insert(batch.end(), moved.begin(), moved.end());
-      auto it = views_.find(name.toStdString());
-      if (it != views_.end()) {
-        delete it->second.item;
-        views_.erase(it);
-      }
-    } catch (const std::exception& e) {
-      const QString error = QString::fromStdString(e.what());
-      QMessageBox::warning(this, tr("Delete views"), error);
-      wizard_.workbench().log(LogLevel::Error, error);
-      break;
-    }
-  }
-  if (!batch.empty()) trash_batches_.push_back(batch);
-  wizard_.workbench().log(LogLevel::Info,
-                          tr("Moved %1 to %2").arg(names.join(QStringLiteral(", ")), trash));
-  wizard_.setResult(std::nullopt);
+void CameraCapturePage::deleteSelected() { views_->deleteSelected(); }
+void CameraCapturePage::undoDelete() { views_->undoDelete(); }
+void CameraCapturePage::selectView(const QString& name) { views_->selectView(name); }
+QListWidget& CameraCapturePage::viewList() const { return views_->list(); }
+
+void CameraCapturePage::onViewsRemoved(const QStringList& names) {
+  for (const QString& name : names) captured_.erase(name.toStdString());
+  viewsEdited();
+}
+
+void CameraCapturePage::onViewsRestored(const std::vector<fs::path>& images) {
+  for (const fs::path& image : images) addView(image.stem().string(), image, {});
+  viewsEdited();
+}
+
+void CameraCapturePage::viewsEdited() {
+  wizard_.setResult(std::nullopt);  // the solve no longer matches the views
   updateCoverage();
   updateButtons();
   emit viewsChanged();
   emit completeChanged();
-}
-
-void CameraCapturePage::undoDelete() {
-  if (trash_batches_.empty()) return;
-  const std::vector<TrashedFile> batch = trash_batches_.back();
-  try {
-    restoreFromTrash(batch);
-  } catch (const std::exception& e) {
-    const QString error = QString::fromStdString(e.what());
-    QMessageBox::warning(this, tr("Undo delete"), error);
-    wizard_.workbench().log(LogLevel::Error, error);
-    return;
-  }
-  trash_batches_.pop_back();
-  for (const TrashedFile& f : batch)
-    if (f.from.parent_path() == wizard_.cameraDir() && f.from.extension() != ".yaml")
-      addView(f.from.stem().string(), f.from, {});
-  wizard_.setResult(std::nullopt);
-  updateButtons();
-  emit viewsChanged();
-  emit completeChanged();
-}
-
-void CameraCapturePage::selectView(const QString& name) {
-  auto it = views_.find(name.toStdString());
-  if (it == views_.end()) return;
-  list_->clearSelection();
-  it->second.item->setSelected(true);
-  list_->scrollToItem(it->second.item);
 }
 
 void CameraCapturePage::showStatus(QLabel* label, const QString& text, bool error) {

@@ -4,6 +4,7 @@
 // manual Capture, a robot pose plan (probe, plan, run), and the captured views as thumbnails
 // (Delete moves a view to SESSION/trash/, Undo brings it back). Every view is on disk the
 // moment it is taken (ops::captureCameraView).
+#include <QStringList>
 #include <QWizardPage>
 #include <map>
 #include <memory>
@@ -11,13 +12,11 @@
 #include <vector>
 
 #include "app/gui/wizards/camera_board_detector.h"
-#include "app/gui/wizards/camera_view_trash.h"
 #include "app/gui/wizards/coverage.h"
 
 class QCheckBox;
 class QLabel;
 class QListWidget;
-class QListWidgetItem;
 class QPushButton;
 class QSpinBox;
 
@@ -29,6 +28,7 @@ namespace stria::gui {
 
 class CameraWizard;
 class CameraPlanRunner;
+class CameraViewList;
 class CoverageMeter;
 class LiveFeed;
 class Task;
@@ -43,7 +43,7 @@ class CameraCapturePage : public QWizardPage {
   void cleanupPage() override;
   bool isComplete() const override;
 
-  int viewCount() const { return static_cast<int>(views_.size()); }
+  int viewCount() const { return static_cast<int>(captured_.size()); }
   QStringList viewNames() const;
   bool autoCapture() const;
   bool capturing() const { return capture_task_ != nullptr; }
@@ -53,7 +53,7 @@ class CameraCapturePage : public QWizardPage {
   const std::optional<LiveDetection>& lastLiveDetection() const { return last_live_; }
   CameraPlanRunner& runner() const { return *runner_; }
   widgets::LiveView& liveView() const { return *live_; }
-  QListWidget& viewList() const { return *list_; }
+  QListWidget& viewList() const;
   // True once every view's image has been detected (coverage and thumbnails up to date).
   bool viewsDetected() const;
 
@@ -76,7 +76,6 @@ class CameraCapturePage : public QWizardPage {
     std::filesystem::path image;
     std::vector<cv::Point2f> corners;  // empty: board not found (or not detected yet)
     bool detected = false;             // the image itself was detected (else: live corners)
-    QListWidgetItem* item = nullptr;
   };
   void startLive();
   void stopLive();
@@ -88,6 +87,9 @@ class CameraCapturePage : public QWizardPage {
                   const std::vector<cv::Point2f>& provisional);
   void addView(const std::string& name, const std::filesystem::path& image,
                const std::vector<cv::Point2f>& corners);
+  void onViewsRemoved(const QStringList& names);
+  void onViewsRestored(const std::vector<std::filesystem::path>& images);
+  void viewsEdited();
   void updateCoverage();
   void updateViewTexts();
   void updateButtons();
@@ -101,7 +103,7 @@ class CameraCapturePage : public QWizardPage {
   BoardDetector* detector_;
   CameraPlanRunner* runner_;
   CoverageMeter* meter_;
-  QListWidget* list_;
+  CameraViewList* views_;
   QPushButton* capture_;
   QCheckBox* auto_;
   QLabel* live_status_;
@@ -112,17 +114,14 @@ class CameraCapturePage : public QWizardPage {
   QPushButton* run_;
   QPushButton* stop_;
   QLabel* plan_status_;
-  QPushButton* delete_;
-  QPushButton* undo_button_;
 
-  std::map<std::string, View> views_;
+  std::map<std::string, View> captured_;
   CaptureCoverage coverage_;
   cv::Size image_size_;
   std::optional<LiveDetection> last_live_;
   std::vector<cv::Point2f> previous_live_;
   Task* capture_task_ = nullptr;
   bool motion_confirmed_ = false;
-  std::vector<std::vector<TrashedFile>> trash_batches_;  // for Undo delete, newest last
 };
 
 }  // namespace stria::gui

@@ -1,5 +1,7 @@
 #include "app/gui/wizards/camera_results_page.h"
 
+#include "app/gui/confirm.h"
+
 #include <QFileDialog>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -241,8 +243,7 @@ bool CameraResultsPage::save() {
       if (calib.galvo || calib.handeye)
         text += QLatin1Char('\n') + tr("Its galvo and hand-eye sections were solved with the old "
                                        "camera model: solve them again afterwards.");
-      if (QMessageBox::question(this, tr("Save camera calibration"), text) != QMessageBox::Yes)
-        return false;
+      if (!confirm(this, tr("Save camera calibration"), text)) return false;
     }
     calib.camera = cameraSection(*r, wizard_.board());
     calib.software_version.clear();  // written as this version

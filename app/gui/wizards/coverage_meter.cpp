@@ -71,8 +71,7 @@ void CoverageMeter::paintEvent(QPaintEvent*) {
 
   // Heat map of the image cells, with the image's aspect ratio.
   y += 4;
-  const QString caption = tr("%1 views, %2 % of the image cells seen")
-                              .arg(coverage_.views)
+  const QString caption = tr("%n view(s), %1 % of the image cells seen", "", coverage_.views)
                               .arg(qRound(100 * c.cell_fraction));
   p.setPen(palette().color(QPalette::WindowText));
   p.drawText(QRectF(0, y, width(), line), Qt::AlignLeft | Qt::AlignVCenter, caption);

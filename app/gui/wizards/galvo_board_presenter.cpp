@@ -1,5 +1,7 @@
 #include "app/gui/wizards/galvo_board_presenter.h"
 
+#include "app/gui/confirm.h"
+
 #include <Eigen/Geometry>
 #include <QMessageBox>
 #include <QTimer>
@@ -57,12 +59,12 @@ void GalvoBoardPresenter::present(int pose_index) {
   const BoardPresentation p = galvoBoardPresentation(pose_index);
   what_ = tr("board at %1 mm, tilted %2 deg").arg(p.distance_mm, 0, 'f', 0).arg(p.tilt_deg);
   if (!confirmed_) {
-    const auto answer = QMessageBox::question(
-        dialog_parent_, tr("Move the robot?"),
-        tr("The robot will move to hold the board in front of the camera (%1) at reduced "
-           "speed.\nKeep the cell clear. Stop (Esc) ends the motion.\n\nMove now?")
-            .arg(what_));
-    if (answer != QMessageBox::Yes) {
+    const bool answer =
+        confirm(dialog_parent_, tr("Move the robot?"),
+                tr("The robot will move to hold the board in front of the camera (%1) at reduced "
+                   "speed.\nKeep the cell clear. Stop (Esc) ends the motion.\n\nMove now?")
+                    .arg(what_));
+    if (!answer) {
       emit moved(false, tr("Robot motion not confirmed; the robot did not move."));
       return;
     }

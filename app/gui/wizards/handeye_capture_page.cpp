@@ -1,5 +1,7 @@
 #include "app/gui/wizards/handeye_capture_page.h"
 
+#include "app/gui/confirm.h"
+
 #include <QDoubleSpinBox>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -10,7 +12,6 @@
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
-#include <QTimer>
 #include <QVBoxLayout>
 
 #include "app/gui/task.h"
@@ -57,14 +58,36 @@ HandEyeCapturePage::HandEyeCapturePage(Workbench& workbench, HandEyeWizardState&
   status_->setWordWrap(true);
   layout->addWidget(status_);
 
-  connect(&mover_, &HandEyeRobotMover::arrived, this, &HandEyeCapturePage::onArrived);
-  connect(&mover_, &HandEyeRobotMover::failed, this, &HandEyeCapturePage::onMoveFailed);
+  runner_.setHooks({[this] { return analysis_.busy(); },
+                    [this](QString* why) {
+                      if (!checks_.estimate)
+                        *why = checks_.motion_problem.empty()
+                                   ? tr("fewer than 3 captures show the board")
+                                   : QString::fromStdString(checks_.motion_problem);
+                      return checks_.estimate;
+                    }});
+  connect(&runner_, &HandEyePlanRunner::captureRequested, this, &HandEyeCapturePage::startCapture);
+  connect(&runner_, &HandEyePlanRunner::changed, this, [this] {
+    updatePlanTable();
+    updateButtons();
+  });
+  connect(&runner_, &HandEyePlanRunner::status, this, &HandEyeCapturePage::setStatus);
+  connect(&runner_, &HandEyePlanRunner::noteChanged, plan_note_, &QLabel::setText);
+  connect(&runner_, &HandEyePlanRunner::finished, this, [this](const QString& message) {
+    setStatus(message);
+    workbench_.log(LogLevel::Info, message);
+  });
+  connect(&runner_, &HandEyePlanRunner::moveArrived, this, [this] {
+    setStatus(tr("The board faces the camera. Generate the plan around this pose."));
+  });
+  connect(&runner_, &HandEyePlanRunner::moveFailed, this,
+          [this](const QString& error) { setStatus(tr("Move failed: %1").arg(error), true); });
   connect(list_, &HandEyeCaptureList::deleteRequested, this, &HandEyeCapturePage::deleteCapture);
   connect(&analysis_, &HandEyeAnalysisQueue::analysed, this, &HandEyeCapturePage::onAnalysed);
   connect(&analysis_, &HandEyeAnalysisQueue::failed, this,
           [this](const QString& name, const QString& error) {
             setStatus(tr("Cannot analyse %1: %2").arg(name, error), true);
-            markPlanRowFailed(name, error);
+            runner_.markFailed(name, error);
             updateButtons();
           });
   connect(live_, &HandEyeLivePanel::liveBoard, this,
@@ -163,7 +186,7 @@ void HandEyeCapturePage::setLiveEnabled(bool on) { live_->setLiveEnabled(on); }
 
 bool HandEyeCapturePage::isBusy() const {
   return (load_task_ && load_task_->running()) || (capture_task_ && capture_task_->running()) ||
-         analysis_.busy() || mover_.busy() || running_;
+         analysis_.busy() || runner_.moving() || runner_.running();
 }
 
 bool HandEyeCapturePage::isComplete() const { return !isBusy() && checks_.usable >= 3; }
@@ -177,8 +200,6 @@ void HandEyeCapturePage::initializePage() {
   camera_.reset();
   if (workbench_.calibration() && workbench_.calibration()->camera)
     camera_ = workbench_.calibration()->camera->model;
-  plan_.clear();
-  deferred_ = 0;
   updatePlanTable();
   plan_note_->clear();
   analysis_.setBoard(board_, camera_);
@@ -252,32 +273,32 @@ void HandEyeCapturePage::updateButtons() {
   const bool has_robot = robot() != nullptr;
   present_->setEnabled(!busy && workbench_.virtualCell() != nullptr);
   generate_->setEnabled(!busy && has_robot && camera_.has_value());
-  bool pending = deferred_ > 0;
-  for (const auto& r : plan_) pending |= r.status == PlanStatus::Planned;
-  run_->setEnabled(!busy && has_robot && pending);
-  stop_->setEnabled(mover_.busy() || running_);
+  run_->setEnabled(!busy && has_robot && runner_.hasPending());
+  stop_->setEnabled(runner_.moving() || runner_.running());
   capture_->setEnabled(!busy && has_robot);
   list_->setDeleteEnabled(!busy);
   emit completeChanged();
 }
 
 void HandEyeCapturePage::updatePlanTable() {
-  plan_table_->setRowCount(static_cast<int>(plan_.size()));
-  for (int i = 0; i < static_cast<int>(plan_.size()); ++i) {
-    const PlanRow& r = plan_[i];
+  using Status = HandEyePlanRunner::Status;
+  const auto& rows = runner_.rows();
+  plan_table_->setRowCount(static_cast<int>(rows.size()));
+  for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
+    const PlanRow& r = rows[i];
     const Eigen::Vector3d& a = r.pose.axis_base;
     QString status;
     switch (r.status) {
-      case PlanStatus::Planned:
+      case Status::Planned:
         status = r.pose.probe ? tr("planned (probe)") : tr("planned");
         break;
-      case PlanStatus::Moving:
+      case Status::Moving:
         status = tr("moving...");
         break;
-      case PlanStatus::Captured:
+      case Status::Captured:
         status = tr("captured %1").arg(r.note);
         break;
-      case PlanStatus::Failed:
+      case Status::Failed:
         status = tr("failed: %1").arg(r.note);
         break;
     }
@@ -289,24 +310,24 @@ void HandEyeCapturePage::updatePlanTable() {
         status};
     for (int c = 0; c < cells.size(); ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
-      if (r.status == PlanStatus::Failed) item->setForeground(QColor(0xb0, 0x00, 0x20));
-      if (r.status == PlanStatus::Moving) item->setBackground(QColor(0xff, 0xf3, 0xc4));
+      if (r.status == Status::Failed) item->setForeground(QColor(0xb0, 0x00, 0x20));
+      if (r.status == Status::Moving) item->setBackground(QColor(0xff, 0xf3, 0xc4));
       plan_table_->setItem(i, c, item);
     }
   }
-  if (current_ >= 0 && current_ < plan_table_->rowCount())
-    plan_table_->scrollToItem(plan_table_->item(current_, 0));
+  const int current = runner_.current();
+  if (current >= 0 && current < plan_table_->rowCount())
+    plan_table_->scrollToItem(plan_table_->item(current, 0));
 }
 
 bool HandEyeCapturePage::confirmMotion(const QString& what) {
   if (motion_confirmed_) return true;
-  const auto answer = QMessageBox::question(
+  motion_confirmed_ = confirm(
       this, tr("Robot motion"),
       tr("The robot will now %1 at reduced speed.\n\nMake sure nobody is in the cell and nothing "
          "is in the way. Stop (Esc) ends the motion; the robot's own emergency stop is the "
          "safety device.\n\nMove the robot?")
           .arg(what));
-  motion_confirmed_ = answer == QMessageBox::Yes;
   return motion_confirmed_;
 }
 
@@ -326,11 +347,10 @@ void HandEyeCapturePage::presentBoard() {
   }
   if (!confirmMotion(tr("turn the board to face the camera"))) return;
   QString error;
-  if (!mover_.moveJoints(robot(), *q, robot()->speedLimits().max_joint_deg_s, &error)) {
+  if (!runner_.moveOnce(robot(), *q, &error)) {
     setStatus(tr("The robot refused the move: %1").arg(error), true);
     return;
   }
-  move_for_ = MoveFor::Present;
   setStatus(tr("Moving the board in front of the camera..."));
   updateButtons();
 }
@@ -347,195 +367,55 @@ void HandEyeCapturePage::generatePlan() {
     setStatus(tr("The robot is moving: plan when it stands still."), true);
     return;
   }
-  plan_input_ = {};
-  plan_input_.kinematics = &r->kinematics();
-  plan_input_.workspace = r->workspace();
-  plan_input_.centre_joints = st.joints;
-  plan_input_.T_base_centre = st.T_base_flange;
-  plan_input_.setup = state_.setup;
-  plan_input_.camera = *camera_;
-  plan_input_.board = board_;
-  plan_input_.estimate = checks_.estimate;
+  HandEyePlanInput input;
+  input.kinematics = &r->kinematics();
+  input.workspace = r->workspace();
+  input.centre_joints = st.joints;
+  input.T_base_centre = st.T_base_flange;
+  input.setup = state_.setup;
+  input.camera = *camera_;
+  input.board = board_;
+  input.estimate = checks_.estimate;
   // Eye-in-hand: probe about where the camera looks (the board's distance), not the flange.
   if (state_.setup == handeye::Setup::EyeInHand && live_pose_)
-    plan_input_.probe_pivot_mm = live_pose_->T_cam_board.translation().norm();
-  plan_options_ = {};
-  plan_options_.poses = poses_->value();
-  plan_options_.min_rotation_deg = min_deg_->value();
-  plan_options_.max_rotation_deg = std::max(min_deg_->value(), max_deg_->value());
-  plan_options_.seed = static_cast<unsigned>(state_.captures.size() + 1);
-  HandEyePlan plan;
+    input.probe_pivot_mm = live_pose_->T_cam_board.translation().norm();
+  HandEyePlanOptions options;
+  options.poses = poses_->value();
+  options.min_rotation_deg = min_deg_->value();
+  options.max_rotation_deg = std::max(min_deg_->value(), max_deg_->value());
+  options.seed = static_cast<unsigned>(state_.captures.size() + 1);
   try {
-    plan = planHandEyePoses(plan_input_, plan_options_);
+    plan_note_->setText(runner_.generate(input, options));
   } catch (const std::exception& e) {
     setStatus(tr("Cannot plan: %1").arg(QString::fromStdString(e.what())), true);
     return;
   }
-  plan_.clear();
-  for (const auto& p : plan.poses) plan_.push_back({p, PlanStatus::Planned, {}});
-  deferred_ = plan.deferred;
-  current_ = -1;
-  QString note = tr("%n pose(s) planned around the robot's current pose", "",
-                    static_cast<int>(plan.poses.size()));
-  if (plan.unreachable + plan.out_of_view > 0)
-    note += tr(" (refused while planning: %1 unreachable, %2 with the board out of view)")
-                .arg(plan.unreachable)
-                .arg(plan.out_of_view);
-  note += ".";
-  if (deferred_ > 0)
-    note += " " + tr("Where the board sits on the flange is not known yet, so the plan starts "
-                     "with small probing turns; the other %n pose(s) are planned from those "
-                     "captures when they are done.",
-                     "", deferred_);
-  plan_note_->setText(note);
-  setStatus(tr("Plan ready: press Run plan."));
-  updatePlanTable();
-  updateButtons();
+  if (runner_.rows().empty())
+    setStatus(tr("No planned pose keeps the board in view and is reachable from here: bring the "
+                 "board in front of the camera (Present board, or jog the robot) and plan again."),
+              true);
+  else
+    setStatus(tr("Plan ready: press Run plan."));
 }
 
 void HandEyeCapturePage::runPlan() {
   if (isBusy()) return;
-  bool pending = deferred_ > 0;
-  for (const auto& r : plan_) pending |= r.status == PlanStatus::Planned;
-  if (!pending) {
-    setStatus(plan_.empty() ? tr("Generate a plan first.")
-                            : tr("Every planned pose is done; generate a new plan for more."),
+  if (!runner_.hasPending()) {
+    setStatus(runner_.rows().empty()
+                  ? tr("Generate a plan first.")
+                  : tr("Every planned pose is done; generate a new plan for more."),
               true);
     return;
   }
   if (!robot()) return;
   if (!confirmMotion(tr("move through the planned poses"))) return;
-  running_ = true;
-  failures_in_row_ = 0;
-  nextPlanPose();
+  runner_.start(robot());
 }
 
-void HandEyeCapturePage::nextPlanPose() {
-  if (!running_) return;
-  auto next = std::find_if(plan_.begin(), plan_.end(),
-                           [](const PlanRow& r) { return r.status == PlanStatus::Planned; });
-  if (next == plan_.end() && deferred_ > 0) {
-    if (analysis_.busy()) {  // the rest is planned from the probes' board poses
-      waiting_for_analysis_ = true;
-      setStatus(tr("Measuring the board in the probe captures..."));
-      return;
-    }
-    if (!planRest()) return;
-    next = std::find_if(plan_.begin(), plan_.end(),
-                        [](const PlanRow& r) { return r.status == PlanStatus::Planned; });
-  }
-  if (next == plan_.end()) {
-    int captured = 0;
-    for (const auto& r : plan_) captured += r.status == PlanStatus::Captured;
-    finishRun(tr("Plan done: %1 of %2 poses captured.").arg(captured).arg(plan_.size()));
-    return;
-  }
-  current_ = static_cast<int>(next - plan_.begin());
-  QString error;
-  if (!mover_.moveJoints(robot(), next->pose.joints, robot()->speedLimits().max_joint_deg_s,
-                         &error)) {
-    onMoveFailed(error);
-    return;
-  }
-  move_for_ = MoveFor::Plan;
-  next->status = PlanStatus::Moving;
-  setStatus(tr("Moving to pose %1 of %2...").arg(current_ + 1).arg(plan_.size() + deferred_));
-  updatePlanTable();
-  updateButtons();
-}
-
-bool HandEyeCapturePage::planRest() {
-  if (!checks_.estimate) {
-    const QString why = checks_.motion_problem.empty()
-                            ? tr("fewer than 3 captures show the board")
-                            : QString::fromStdString(checks_.motion_problem);
-    finishRun(tr("Cannot plan the remaining %1 poses: %2").arg(deferred_).arg(why));
-    return false;
-  }
-  plan_input_.estimate = checks_.estimate;
-  HandEyePlanOptions options = plan_options_;
-  options.poses = std::max(3, deferred_);
-  HandEyePlan rest;
-  try {
-    rest = planHandEyePoses(plan_input_, options);
-  } catch (const std::exception& e) {
-    finishRun(tr("Cannot plan the remaining poses: %1").arg(QString::fromStdString(e.what())));
-    return false;
-  }
-  const int add = std::min(deferred_, static_cast<int>(rest.poses.size()));
-  for (int i = 0; i < add; ++i) plan_.push_back({rest.poses[i], PlanStatus::Planned, {}});
-  deferred_ = 0;
-  plan_note_->setText(tr("%1 poses planned from the probes' estimate of the board on the flange "
-                         "(refused: %2 unreachable, %3 with the board out of view).")
-                          .arg(add)
-                          .arg(rest.unreachable)
-                          .arg(rest.out_of_view));
-  updatePlanTable();
-  if (add == 0) {
-    finishRun(tr("No further pose keeps the board in view and is reachable from here."));
-    return false;
-  }
-  return true;
-}
-
-void HandEyeCapturePage::finishRun(const QString& message) {
-  running_ = false;
-  waiting_for_analysis_ = false;
-  move_for_ = MoveFor::None;
-  current_ = -1;
-  setStatus(message);
-  workbench_.log(LogLevel::Info, message);
-  updatePlanTable();
-  updateButtons();
-}
-
-void HandEyeCapturePage::onArrived() {
-  const MoveFor purpose = move_for_;
-  move_for_ = MoveFor::None;
-  if (purpose == MoveFor::Present) {
-    setStatus(tr("The board faces the camera. Generate the plan around this pose."));
-    updateButtons();
-  } else if (purpose == MoveFor::Plan && running_) {
-    startCapture();
-  }
-}
-
-void HandEyeCapturePage::onMoveFailed(const QString& error) {
-  const MoveFor purpose = move_for_;
-  move_for_ = MoveFor::None;
-  if (purpose == MoveFor::Present || !running_) {
-    setStatus(tr("Move failed: %1").arg(error), true);
-    updateButtons();
-    return;
-  }
-  if (current_ >= 0) {
-    plan_[current_].status = PlanStatus::Failed;
-    plan_[current_].note = error;
-  }
-  workbench_.log(LogLevel::Warning, tr("Plan pose %1: %2").arg(current_ + 1).arg(error));
-  updatePlanTable();
-  if (++failures_in_row_ >= 3) {
-    finishRun(tr("Stopped after three failed poses in a row: %1").arg(error));
-    return;
-  }
-  QTimer::singleShot(0, this, &HandEyeCapturePage::nextPlanPose);
-}
-
-void HandEyeCapturePage::stopPlan() {
-  const bool was_running = running_ || mover_.busy();
-  mover_.stop();
-  move_for_ = MoveFor::None;
-  if (current_ >= 0 && plan_[current_].status == PlanStatus::Moving)
-    plan_[current_].status = PlanStatus::Planned;
-  if (running_)
-    finishRun(tr("Stopped."));
-  else if (was_running)
-    setStatus(tr("Stopped."));
-  updateButtons();
-}
+void HandEyeCapturePage::stopPlan() { runner_.stop(); }
 
 void HandEyeCapturePage::stopAll() {
-  if (running_ || mover_.busy()) stopPlan();
+  if (runner_.running() || runner_.moving()) runner_.stop();
 }
 
 void HandEyeCapturePage::captureNow() {
@@ -552,7 +432,7 @@ void HandEyeCapturePage::captureNow() {
     setStatus(tr("No robot connected: a hand-eye capture needs the robot's pose."), true);
     return;
   }
-  if (mover_.busy() || r->status().moving) {
+  if (runner_.moving() || r->status().moving) {
     setStatus(tr("The robot is moving: capture when it stands still."), true);
     return;
   }
@@ -571,15 +451,7 @@ void HandEyeCapturePage::startCapture() {
               return;
             }
             setStatus(tr("Capture failed: %1").arg(error), true);
-            if (running_ && current_ >= 0) {
-              plan_[current_].status = PlanStatus::Failed;
-              plan_[current_].note = error;
-              updatePlanTable();
-              if (++failures_in_row_ >= 3)
-                finishRun(tr("Stopped after three failed poses in a row."));
-              else
-                QTimer::singleShot(0, this, &HandEyeCapturePage::nextPlanPose);
-            }
+            runner_.captureFailed(error);
             updateButtons();
           });
   setStatus(tr("Capturing..."));
@@ -597,23 +469,8 @@ void HandEyeCapturePage::captureTaken(const ops::CapturedImage& shot) {
   setStatus(tr("Captured %1; looking for the board in it...").arg(name));
   live_->showCapture(shot.pixels, {}, false);
   analysis_.add(shot);
-  if (running_ && current_ >= 0) {
-    plan_[current_].status = PlanStatus::Captured;
-    plan_[current_].note = name;
-    failures_in_row_ = 0;
-    updatePlanTable();
-    QTimer::singleShot(0, this, &HandEyeCapturePage::nextPlanPose);
-  }
+  runner_.captureTaken(name);
   updateButtons();
-}
-
-void HandEyeCapturePage::markPlanRowFailed(const QString& capture_name, const QString& why) {
-  for (auto& row : plan_)
-    if (row.status == PlanStatus::Captured && row.note == capture_name) {
-      row.status = PlanStatus::Failed;
-      row.note = capture_name + ": " + why;
-    }
-  updatePlanTable();
 }
 
 void HandEyeCapturePage::onAnalysed(const HandEyeCapture& capture, const cv::Mat& pixels) {
@@ -632,7 +489,7 @@ void HandEyeCapturePage::onAnalysed(const HandEyeCapture& capture, const cv::Mat
       state_.captures.push_back(capture);
     }
     setStatus(text, true);
-    markPlanRowFailed(name, tr("board not in view"));
+    runner_.markFailed(name, tr("board not in view"));
   } else {
     state_.captures.push_back(capture);
     checks_panel_->setLastCapture(&state_.captures.back());
@@ -641,15 +498,10 @@ void HandEyeCapturePage::onAnalysed(const HandEyeCapture& capture, const cv::Mat
                              : tr("%1: %2 (kept on disk; not used).")
                                    .arg(name, QString::fromStdString(capture.problem));
     workbench_.log(capture.usable() ? LogLevel::Info : LogLevel::Warning, text);
-    bool from_plan = false;
-    for (const auto& row : plan_) from_plan |= row.note == name;
-    if (!from_plan) setStatus(text);
+    if (!runner_.fromPlan(name)) setStatus(text);
   }
   updateChecks();
-  if (waiting_for_analysis_ && !analysis_.busy()) {
-    waiting_for_analysis_ = false;
-    nextPlanPose();
-  }
+  if (!analysis_.busy()) runner_.analysisIdle();
 }
 
 void HandEyeCapturePage::deleteCapture(const QString& name) {

@@ -13,8 +13,7 @@
 #include <optional>
 
 #include "app/gui/wizards/handeye_analysis_queue.h"
-#include "app/gui/wizards/handeye_plan.h"
-#include "app/gui/wizards/handeye_robot_mover.h"
+#include "app/gui/wizards/handeye_plan_runner.h"
 #include "app/gui/wizards/handeye_wizard_state.h"
 
 class QLabel;
@@ -34,12 +33,7 @@ class Workbench;
 class HandEyeCapturePage : public QWizardPage {
   Q_OBJECT
  public:
-  enum class PlanStatus { Planned, Moving, Captured, Failed };
-  struct PlanRow {
-    PlannedPose pose;
-    PlanStatus status = PlanStatus::Planned;
-    QString note;  // the capture's name, or why it failed
-  };
+  using PlanRow = HandEyePlanRunner::Row;
 
   HandEyeCapturePage(Workbench& workbench, HandEyeWizardState& state, QWidget* parent = nullptr);
   ~HandEyeCapturePage() override;
@@ -50,10 +44,10 @@ class HandEyeCapturePage : public QWizardPage {
   bool validatePage() override;
 
   // State for the wizard's getters and tests.
-  const std::vector<PlanRow>& plan() const { return plan_; }
-  int deferredPoses() const { return deferred_; }
-  bool isRunningPlan() const { return running_; }
-  bool isBusy() const;  // loading, moving or capturing
+  const std::vector<PlanRow>& plan() const { return runner_.rows(); }
+  int deferredPoses() const { return runner_.deferred(); }
+  bool isRunningPlan() const { return runner_.running(); }
+  bool isBusy() const;  // reading the session, moving, capturing or measuring
   const HandEyeChecks& checks() const { return checks_; }
   QString statusText() const;
   void setMotionConfirmed(bool confirmed) { motion_confirmed_ = confirmed; }
@@ -82,12 +76,6 @@ class HandEyeCapturePage : public QWizardPage {
   void startCapture();
   void captureTaken(const ops::CapturedImage& shot);
   void onAnalysed(const HandEyeCapture& capture, const cv::Mat& pixels);
-  void markPlanRowFailed(const QString& capture_name, const QString& why);
-  void nextPlanPose();
-  bool planRest();
-  void finishRun(const QString& message);
-  void onArrived();
-  void onMoveFailed(const QString& error);
   bool confirmMotion(const QString& what);
   devices::Robot* robot() const;
   void updateChecks();
@@ -117,17 +105,8 @@ class HandEyeCapturePage : public QWizardPage {
   std::optional<BoardPose> live_pose_;
   bool initialized_ = false;
   HandEyeChecks checks_;
-  HandEyeRobotMover mover_;
+  HandEyePlanRunner runner_;
   HandEyeAnalysisQueue analysis_;
-  bool waiting_for_analysis_ = false;
-  enum class MoveFor { None, Present, Plan } move_for_ = MoveFor::None;
-  std::vector<PlanRow> plan_;
-  HandEyePlanInput plan_input_;  // the centre the plan was made around (for the deferred rest)
-  HandEyePlanOptions plan_options_;
-  int deferred_ = 0;
-  int current_ = -1;  // plan row being moved to / captured
-  int failures_in_row_ = 0;
-  bool running_ = false;
   bool motion_confirmed_ = false;
   std::unique_ptr<Task> capture_task_, load_task_;
 };

@@ -106,16 +106,21 @@ void HandEyeChecksPanel::setChecks(const HandEyeChecks& checks) {
             .arg(report.pairs.size())
             .arg(number(report.angle_tol_deg, 2), number(report.pitch_tol_mm, 2)));
     consistency_->setStyleSheet("");
+  } else if (checks.inconsistent_poses.empty()) {
+    // A few pairs just outside a 4-sigma tolerance with no pose behind them: noise, not a fault.
+    QStringList pairs;
+    for (const auto& n : checks.inconsistent_pairs) pairs << QString::fromStdString(n);
+    consistency_->setText(tr("%1 of %2 pairs outside the tolerance (%3); no pose stands out")
+                              .arg(pairs.size())
+                              .arg(report.pairs.size())
+                              .arg(pairs.mid(0, 3).join(", ") + (pairs.size() > 3 ? ", ..." : "")));
+    consistency_->setStyleSheet("color: #a05a00;");
   } else {
     QStringList names;
     for (const auto& n : checks.inconsistent_poses) names << QString::fromStdString(n);
-    consistency_->setText(
-        names.isEmpty()
-            ? tr("%n pair(s) disagree, no single pose to blame", "",
-                 static_cast<int>(checks.inconsistent_pairs.size()))
-            : tr("inconsistent: %1. Delete and capture again (a wrong robot pose, a moved board "
-                 "or a misdetection).")
-                  .arg(names.join(", ")));
+    consistency_->setText(tr("inconsistent: %1. Delete and capture again (a wrong robot pose, a "
+                             "moved board or a misdetection).")
+                              .arg(names.join(", ")));
     consistency_->setStyleSheet("color: #b00020;");
   }
 }
