@@ -12,6 +12,6 @@ set(STRIA_QM_DIR "${CMAKE_CURRENT_BINARY_DIR}" PARENT_SCOPE)
 find_program(STRIA_LUPDATE NAMES lupdate lupdate-qt5 HINTS /usr/lib/qt5/bin)
 if(STRIA_LUPDATE)
   add_custom_target(update_translations
-    COMMAND "${STRIA_LUPDATE}" -locations relative -no-obsolete "${CMAKE_SOURCE_DIR}/app" "${CMAKE_SOURCE_DIR}/widgets" -ts ${STRIA_TS_FILES}
+    COMMAND "${STRIA_LUPDATE}" -I "${CMAKE_SOURCE_DIR}" -locations relative -no-obsolete "${CMAKE_SOURCE_DIR}/app" "${CMAKE_SOURCE_DIR}/widgets" -ts ${STRIA_TS_FILES}
     WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}" VERBATIM)
 endif()

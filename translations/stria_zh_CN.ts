@@ -2,34 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
-    <name>stria::gui::BoardPrintout</name>
-    <message>
-        <location filename="../app/gui/wizards/board_printout.cpp" line="+67"/>
-        <source>Stria calibration board %1: %2 x %3 inner corners, %4 mm squares</source>
-        <translation>Stria 标定板 %1：%2 × %3 个内角点，方格边长 %4 mm</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Stria calibration board %1: %2 x %3 circles, %4 mm apart</source>
-        <translation>Stria 标定板 %1：%2 × %3 个圆点，间距 %4 mm</translation>
-    </message>
-    <message>
-        <location line="+6"/>
-        <source>Stria calibration board %1: asymmetric grid of %2 x %3 circles, %4 mm spacing</source>
-        <translation>Stria 标定板 %1：%2 × %3 非对称圆点阵列，间距 %4 mm</translation>
-    </message>
-    <message>
-        <location line="+25"/>
-        <source>Check bar: must measure 100 mm. Print at 100 % (no &quot;fit to page&quot;).</source>
-        <translation>校验标尺：实测必须为 100 mm。请按 100% 比例打印（不要选“适合页面”）。</translation>
-    </message>
-    <message>
-        <location line="+98"/>
-        <source>Print at 100 % scale; the check bar must measure 100 mm.</source>
-        <translation>请按 100% 比例打印；校验标尺必须实测为 100 mm。</translation>
-    </message>
-</context>
-<context>
     <name>stria::gui::BoardDetector</name>
     <message>
         <location filename="../app/gui/wizards/camera_board_detector.cpp" line="+97"/>
@@ -43,6 +15,34 @@
         <location filename="../app/gui/wizards/camera_board_page.cpp" line="+44"/>
         <source>Invalid board</source>
         <translation>无效的标定板</translation>
+    </message>
+</context>
+<context>
+    <name>stria::gui::BoardPrintout</name>
+    <message>
+        <location filename="../app/gui/wizards/board_printout.cpp" line="+66"/>
+        <source>Stria calibration board %1: %2 x %3 inner corners, %4 mm squares</source>
+        <translation>Stria 标定板 %1：%2 × %3 个内角点，方格边长 %4 mm</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Stria calibration board %1: %2 x %3 circles, %4 mm apart</source>
+        <translation>Stria 标定板 %1：%2 × %3 个圆点，间距 %4 mm</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Stria calibration board %1: asymmetric grid of %2 x %3 circles, %4 mm spacing</source>
+        <translation>Stria 标定板 %1：%2 × %3 非对称圆点阵列，间距 %4 mm</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Check bar: must measure 100 mm. Print at 100 % (no &quot;fit to page&quot;).</source>
+        <translation>校验标尺：实测必须为 100 mm。请按 100% 比例打印（不要选“适合页面”）。</translation>
+    </message>
+    <message>
+        <location line="+100"/>
+        <source>Print at 100 % scale; the check bar must measure 100 mm.</source>
+        <translation>请按 100% 比例打印；校验标尺必须实测为 100 mm。</translation>
     </message>
 </context>
 <context>
@@ -323,7 +323,7 @@
 <context>
     <name>stria::gui::CameraCapturePage</name>
     <message>
-        <location filename="../app/gui/wizards/camera_capture_page.cpp" line="+33"/>
+        <location filename="../app/gui/wizards/camera_capture_page.cpp" line="+35"/>
         <source>Capture views</source>
         <translation>采集视图</translation>
     </message>
@@ -473,7 +473,7 @@ Allow robot motion for this wizard?</source>
 允许本向导控制机器人运动吗？</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+11"/>
         <source>The virtual robot cannot reach a pose facing the camera.</source>
         <translation>虚拟机器人无法到达正对相机的位姿。</translation>
     </message>
@@ -576,7 +576,7 @@ Allow robot motion for this wizard?</source>
 <context>
     <name>stria::gui::CameraResultsPage</name>
     <message>
-        <location filename="../app/gui/wizards/camera_results_page.cpp" line="+55"/>
+        <location filename="../app/gui/wizards/camera_results_page.cpp" line="+57"/>
         <source>Results</source>
         <translation>结果</translation>
     </message>
@@ -703,7 +703,7 @@ Allow robot motion for this wizard?</source>
     </message>
     <message>
         <location line="+2"/>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>Save camera calibration</source>
         <translation>保存相机标定</translation>
     </message>

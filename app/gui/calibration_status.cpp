@@ -1,5 +1,7 @@
 #include "app/gui/calibration_status.h"
 
+#include <QRegularExpression>
+
 namespace stria::gui {
 namespace {
 QString when(const std::string& iso) {
@@ -43,9 +45,13 @@ CalibrationStatus::CalibrationStatus(Workbench& workbench, QWidget* parent)
 }
 
 void CalibrationStatus::refresh() {
+  // The bar shows the figures; the tooltip adds when each step was solved and the file.
   const QStringList lines = calibrationSummary(workbench_.calibration());
-  setText(lines.join("   |   "));
-  setToolTip(tr("Calibration file: %1")
+  QStringList short_lines;
+  for (QString line : lines) short_lines << line.remove(QRegularExpression(" \\(\\d{4}-[^)]*\\)$"));
+  setText(short_lines.join("  |  "));
+  setToolTip(lines.join("\n") + "\n" +
+             tr("Calibration file: %1")
                  .arg(workbench_.calibrationFile().empty()
                           ? tr("none")
                           : QString::fromStdString(workbench_.calibrationFile().string())));

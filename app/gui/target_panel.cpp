@@ -32,6 +32,8 @@ TargetPanel::TargetPanel(Workbench& workbench, QWidget* parent)
   result_ = new QLabel(tr("No target located yet."), locate_box);
   result_->setWordWrap(true);
   result_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  result_->setMinimumHeight(4 * result_->fontMetrics().lineSpacing());
+  result_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   lf->addRow(result_);
   layout->addWidget(locate_box);
 
