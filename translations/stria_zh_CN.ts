@@ -48,7 +48,7 @@
 <context>
     <name>stria::gui::CalibrationStatus</name>
     <message>
-        <location filename="../app/gui/calibration_status.cpp" line="+16"/>
+        <location filename="../app/gui/calibration_status.cpp" line="+18"/>
         <source>Camera: %1 px%2</source>
         <translation>相机：%1 px%2</translation>
     </message>
@@ -88,7 +88,7 @@
         <translation>工具：未标定</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+18"/>
         <source>Calibration file: %1</source>
         <translation>标定文件：%1</translation>
     </message>
@@ -3330,7 +3330,7 @@ Move the robot?</source>
 <context>
     <name>stria::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+59"/>
+        <location filename="../app/gui/main_window.cpp" line="+60"/>
         <source>Live view stopped: %1</source>
         <translation>实时画面已停止：%1</translation>
     </message>
@@ -3437,6 +3437,11 @@ Move the robot?</source>
     </message>
     <message>
         <location line="+48"/>
+        <source>Distance to the fitted plane (mm)</source>
+        <translation>到拟合平面的距离 (mm)</translation>
+    </message>
+    <message>
+        <location line="+16"/>
         <source>prism vertex %1</source>
         <translation>棱柱顶点 %1</translation>
     </message>
@@ -4260,7 +4265,7 @@ Cloud: %6</source>
         <translation>尚未定位目标。</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Inspect (click points in the 3D view)</source>
         <translation>检视（在三维视图中点击点）</translation>
     </message>

@@ -19,6 +19,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <limits>
 
 #include "app/gui/calibration_status.h"
 #include "app/gui/devices_panel.h"
@@ -197,6 +198,22 @@ void MainWindow::buildDocks() {
             } else {
               teach_panel_->teachFromPick(cloud, index, point);
             }
+          });
+  // "Fit error" colouring: each point's signed distance to the plane fitted at the last pick
+  // (in the cloud's own frame; distances do not depend on the frame it is shown in).
+  connect(target_panel_, &TargetPanel::planeFitted, this,
+          [this](const Eigen::Vector3d& centre, const Eigen::Vector3d& normal) {
+            const OrganizedCloud* cloud = workbench_.cloud();
+            if (!cloud || !scene_view_->hasCloud("scan")) return;
+            std::vector<float> distance(cloud->size(), std::numeric_limits<float>::quiet_NaN());
+            for (size_t i = 0; i < cloud->size(); ++i)
+              if (cloud->valid(i))
+                distance[i] = static_cast<float>(normal.dot(cloud->xyz[i].cast<double>() - centre));
+            scene_view_->setCloudScalars("scan", std::move(distance),
+                                         tr("Distance to the fitted plane (mm)"));
+            coloring_->setCurrentIndex(
+                coloring_->findData(static_cast<int>(widgets::CloudColoring::FitError)));
+            scene_view_->render();
           });
   connect(target_panel_, &TargetPanel::targetLocated, this,
           [this](const Pose& T_cloud_target, const Pose&, bool) {

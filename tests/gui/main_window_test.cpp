@@ -141,6 +141,26 @@ TEST(MainWindow, ScanShowsTheCloudAndLocatesThePrism) {
     best = std::min(best, (w.targetPanel()->lastLocation()->prism->vertex - v_cam).norm());
   }
   EXPECT_LT(best, 1.0);
+
+  // Inspect: a pick on the cloud fits a local plane; "Fit error" colours by distance to it.
+  const OrganizedCloud& cloud = *wb.cloud();
+  // A point inside a surface: its organized neighbours (+-4 rows and columns) are all valid.
+  size_t pick = 0;
+  for (int r = cloud.height / 2; r < cloud.height - 4 && !pick; ++r)
+    for (int c = 4; c < cloud.width - 4 && !pick; ++c) {
+      bool inside = true;
+      for (int dr = -4; dr <= 4 && inside; ++dr)
+        for (int dc = -4; dc <= 4 && inside; ++dc)
+          inside = cloud.valid(cloud.index(r + dr, c + dc));
+      if (inside) pick = cloud.index(r, c);
+    }
+  ASSERT_NE(pick, 0u);
+  w.targetPanel()->inspectPick("scan", static_cast<int>(pick), cloud.xyz[pick].cast<double>());
+  EXPECT_TRUE(w.targetPanel()->inspectText().contains("Plane fit"))
+      << w.targetPanel()->inspectText().toStdString();
+  EXPECT_EQ(w.sceneView()->cloudColoring(), widgets::CloudColoring::FitError)
+      << w.targetPanel()->inspectText().toStdString();
+  EXPECT_EQ(w.sceneView()->colorQuantity(), "Distance to the fitted plane (mm)");
 }
 
 TEST(MainWindow, ScanCancelKeepsTheFramesTaken) {
