@@ -12,6 +12,7 @@
 
 #include "app/gui/calibration_status.h"
 #include "app/gui/confirm.h"
+#include "app/gui/gui_main.h"
 #include "app/gui/live_feed.h"
 #include "app/gui/main_window.h"
 #include "app/gui/project_file.h"
@@ -229,6 +230,39 @@ TEST(ProjectFile, RoundTripAndErrors) {
     EXPECT_NE(std::string(e.what()).find("bad.stria"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("format"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace stria::gui
+
+namespace stria::gui {
+namespace {
+
+// Language > 中文 asks for the switch; the window rebuilt after installing the translation
+// (what `stria gui` does at runtime) shows Chinese menus; English comes back the same way.
+TEST(MainWindow, LanguageSwitchRebuildsTheWindowInChinese) {
+  test::TempDir dir("stria-gui-lang");
+  Workbench wb;
+  wb.useVirtualRig(sim::builtinPaperRig());
+  wb.setSessionDir(dir / "session");
+  QString requested;
+  {
+    MainWindow w(wb);
+    QObject::connect(&w, &MainWindow::languageChangeRequested,
+                     [&](const QString& locale) { requested = locale; });
+    w.action("language_zh_CN")->trigger();
+  }
+  ASSERT_EQ(requested, "zh_CN");
+  ASSERT_EQ(installTranslation(requested.toStdString()), "zh_CN");
+  {
+    MainWindow w(wb);
+    const QString file = w.menuBar()->actions().at(0)->text();
+    EXPECT_NE(file, "&File");
+    EXPECT_TRUE(file.contains(QChar(0x6587))) << file.toStdString();  // 文 of 文件
+  }
+  ASSERT_EQ(installTranslation("en"), "en");
+  MainWindow w(wb);
+  EXPECT_EQ(w.menuBar()->actions().at(0)->text(), "&File");
 }
 
 }  // namespace
