@@ -2,9 +2,9 @@
 // VTK's Qt widget needs set before it is created.
 #include <gtest/gtest.h>
 
+#include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QSurfaceFormat>
-#include <QVTKOpenGLNativeWidget.h>
 
 int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);

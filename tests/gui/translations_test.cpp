@@ -190,8 +190,8 @@ TEST(Translations, ContextsAreTheCodesClasses) {
     if (!qualified.match(m.context).hasMatch())
       bad << QStringLiteral("context \"%1\" (%2)").arg(m.context, describe(m));
   }
-  EXPECT_TRUE(bad.isEmpty()) << report("are not classes the code looks up (texts stay English)", bad,
-                                      seen.size(), QStringLiteral("contexts"));
+  EXPECT_TRUE(bad.isEmpty()) << report("are not classes the code looks up (texts stay English)",
+                                       bad, seen.size(), QStringLiteral("contexts"));
 }
 
 // Every source string has a non-empty translation (all numerus forms), none is unfinished.
