@@ -152,12 +152,12 @@ void ScanDialog::startScan() {
             Qt::QueuedConnection);
       }
     };
-    const fs::path dir = ops::captureScanSweep(
-        devices, session, plan, scaledProgress(progress, 0, 0.9), on_frame,
-        [&](const cv::Mat& off) {
-          std::lock_guard lock(run->mutex);
-          run->live->setLaserOff(off, plan.exposure_factor, plan.exposure_factor);
-        });
+    const fs::path dir =
+        ops::captureScanSweep(devices, session, plan, scaledProgress(progress, 0, 0.9), on_frame,
+                              [&](const cv::Mat& off) {
+                                std::lock_guard lock(run->mutex);
+                                run->live->setLaserOff(off, plan.exposure_factor);
+                              });
     run->sweep_dir = dir;
     // The saved sweep through the same operation as `stria scan`, so the file equals the CLI's.
     ops::ScanOptions scan;

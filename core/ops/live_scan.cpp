@@ -23,10 +23,9 @@ LiveScan::LiveScan(const RigCalibration& calibration, int steps, std::string fra
   stripe_.check();
 }
 
-void LiveScan::setLaserOff(const cv::Mat& image, double exposure, double laser_off_exposure) {
+void LiveScan::setLaserOff(const cv::Mat& image, double laser_off_exposure) {
   laser_off_ = image.clone();
   laser_off_exposure_ = laser_off_exposure;
-  (void)exposure;
 }
 
 void LiveScan::addFrame(int row, double voltage, const cv::Mat& image, double exposure) {

@@ -19,8 +19,8 @@ class LiveScan {
   // Throws std::runtime_error naming what is missing.
   LiveScan(const RigCalibration& calibration, int steps, std::string frame = "cam",
            StripeOptions stripe = {});
-  // The background frame (taken with the same exposure factor as the sweep's frames).
-  void setLaserOff(const cv::Mat& image, double exposure, double laser_off_exposure);
+  // The background frame and the relative exposure it was taken with.
+  void setLaserOff(const cv::Mat& image, double laser_off_exposure);
   // Frame `row` (0-based) at `voltage`. The first frame fixes the scan direction when the
   // stripe options leave it on Auto.
   void addFrame(int row, double voltage, const cv::Mat& image, double exposure);
