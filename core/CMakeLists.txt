@@ -34,8 +34,10 @@ target_sources(stria_sim PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_
 stria_module(handeye DEPS stria_camera stria_geometry Ceres::ceres opencv_calib3d)
 stria_module(target DEPS stria_geometry)
 stria_module(scan DEPS stria_galvo stria_stripe stria_camera stria_io stria_geometry)
-# Device interfaces and their virtual backend (the rig in process).
-stria_module(devices DEPS stria_sim stria_robot stria_geometry)
+# Device interfaces, their virtual backend (the rig in process) and the real backends: Aravis
+# cameras, V4L2 through OpenCV, the galvo/laser line protocol, Universal Robots.
+stria_module(devices DEPS stria_sim stria_robot stria_geometry PkgConfig::ARAVIS opencv_videoio
+             opencv_imgcodecs Threads::Threads)
 stria_module(ops DEPS stria_devices stria_io stria_scan stria_handeye stria_target stria_galvo stria_stripe stria_camera stria_robot
              stria_geometry stria_sim Ceres::ceres)
 

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/devices/camera.h"
 #include "core/devices/galvo_laser.h"
 #include "core/devices/robot.h"
 
@@ -14,6 +15,20 @@ void checkVoltage(double volts, const std::pair<double, double>& range) {
   m << "galvo: " << volts << " V is outside the range [" << range.first << ", " << range.second
     << "] V; nothing was sent";
   throw std::out_of_range(m.str());
+}
+
+void Camera::setPixelFormat(const std::string& format) {
+  if (format == pixelFormat()) return;
+  throw DeviceError(description() + ": pixel format " + format + " is not supported (only " +
+                    pixelFormat() + ")");
+}
+void Camera::setRoi(const cv::Rect& r) {
+  if (r == roi()) return;
+  throw DeviceError(description() + ": this camera has no region of interest setting");
+}
+void Camera::setTriggerMode(TriggerMode mode) {
+  if (mode == triggerMode()) return;
+  throw DeviceError(description() + ": this camera has no trigger mode setting");
 }
 
 bool waitUntilStopped(Robot& robot, double timeout_s) {

@@ -132,8 +132,9 @@ class VirtualCell::VirtualCamera : public Camera {
     sim::LaserSheet sheet = s.sheet;
     sheet.power *= s.laser_power;
     const bool laser = s.laser_on;
+    const double exposure_us = s.exposure_us, gain_db = s.gain_db;
     const double exposure =
-        s.exposure_us / s.options.nominal_exposure_us * std::pow(10.0, s.gain_db / 20.0);
+        exposure_us / s.options.nominal_exposure_us * std::pow(10.0, gain_db / 20.0);
     const uint64_t id = ++s.frame_id;
     const uint64_t seed = s.options.seed * 1000003 + id;
     lock.unlock();  // render without blocking the robot and galvo
@@ -157,6 +158,9 @@ class VirtualCell::VirtualCamera : public Camera {
     frame.bit_depth = s_->rig.camera.bit_depth;
     frame.timestamp_s = taken_s;  // when the scene was as shown, not when rendering ended
     frame.id = id;
+    frame.exposure_us = exposure_us;
+    frame.gain_db = gain_db;
+    frame.pixel_format = pixelFormat();
     return frame;
   }
 
