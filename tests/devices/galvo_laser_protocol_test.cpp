@@ -279,6 +279,110 @@ TEST(GalvoLaserProtocolTcp, ClientReconnectsAfterTheServerRestartsOnTheSamePort)
   EXPECT_TRUE(board.cell.laser().isOn());
 }
 
+TEST(GalvoLaserProtocolTcp, SetVoltageWaitsTheSettleTime) {
+  TcpBoard board;
+  GalvoLaserControllerOptions options;
+  options.settle_ms = 120;
+  GalvoLaserController controller(openLineLink(board.url()), options);
+  const auto t0 = Clock::now();
+  controller.galvo().setVoltage(0.75);
+  EXPECT_GE(secondsSince(t0), 0.12);
+  EXPECT_DOUBLE_EQ(board.cell.galvo().voltage(), 0.75);
+}
+
+TEST(GalvoLaserProtocolTcp, ConcurrentCallersShareOneControllerSafely) {
+  TcpBoard board;
+  GalvoLaserController controller(openLineLink(board.url()));
+  std::atomic<int> failures{0};
+  const auto work = [&](bool galvo) {
+    for (int i = 0; i < 60; ++i) {
+      try {
+        if (galvo)
+          controller.galvo().setVoltage(0.01 * i);
+        else
+          controller.laser().setOn(i % 2 == 0);
+        if (controller.request("ID?") != "virtual board 1.0") ++failures;  // replies in step
+      } catch (const std::exception&) {
+        ++failures;
+      }
+    }
+  };
+  std::thread a(work, true), b(work, false);
+  a.join();
+  b.join();
+  EXPECT_EQ(failures.load(), 0);
+  EXPECT_DOUBLE_EQ(board.cell.galvo().voltage(), 0.59);
+  EXPECT_FALSE(board.cell.laser().isOn());
+}
+
+// ---- the controller over a scripted link (failure injection) ----
+
+// Answers with a reference board, after failing the next `failures` requests like a lost link.
+class ScriptedLink : public LineLink {
+ public:
+  explicit ScriptedLink(GalvoLaserProtocol& board) : board_(board) {}
+  std::string name() const override { return "scripted://board"; }
+  std::string request(const std::string& line, int timeout_ms) override {
+    ++calls;
+    if (failures > 0) {
+      --failures;
+      throw DeviceError(name() + ": timeout: no reply to '" + line + "' within " +
+                        std::to_string(timeout_ms) + " ms");
+    }
+    return replace_reply.empty() ? board_(line) : replace_reply;
+  }
+  int failures = 0;
+  int calls = 0;
+  std::string replace_reply;  // when set: the reply to everything
+
+ private:
+  GalvoLaserProtocol& board_;
+};
+
+TEST(GalvoLaserProtocolController, RetriesLinkFailuresButNotErrReplies) {
+  VirtualCell cell(sim::builtinPaperRig(), quiet());
+  GalvoLaserProtocol board(cell.galvo(), cell.laser());
+  auto owned = std::make_unique<ScriptedLink>(board);
+  ScriptedLink& link = *owned;
+  GalvoLaserController controller(std::move(owned));  // retries = 2
+
+  link.calls = 0;
+  link.failures = 2;
+  controller.galvo().setVoltage(1.5);
+  EXPECT_EQ(link.calls, 3);
+  EXPECT_DOUBLE_EQ(cell.galvo().voltage(), 1.5);
+
+  link.calls = 0;
+  link.failures = 3;
+  test::expectThrowWith<DeviceError>([&] { controller.galvo().setVoltage(2.5); },
+                                     "scripted://board: timeout: no reply to 'VOLT 2.500000' "
+                                     "within 500 ms (gave up after 3 attempts)");
+  EXPECT_EQ(link.calls, 3);
+  EXPECT_DOUBLE_EQ(cell.galvo().voltage(), 1.5);
+  EXPECT_DOUBLE_EQ(controller.galvo().voltage(), 1.5);
+
+  link.calls = 0;
+  EXPECT_THROW(controller.request("FIRE"), DeviceError);
+  EXPECT_EQ(link.calls, 1);  // an ERR is an answer, not a lost request
+
+  link.replace_reply = "HELLO";
+  test::expectThrowWith<DeviceError>([&] { controller.laser().setOn(true); },
+                                     "'LASER ON': unexpected reply 'HELLO'");
+}
+
+TEST(GalvoLaserProtocolController, RefusesABoardWhoseRangeMissesTheConfiguredOne) {
+  VirtualCell cell(sim::builtinPaperRig(), quiet());  // board range [-5, 5]
+  GalvoLaserProtocol board(cell.galvo(), cell.laser());
+  GalvoLaserControllerOptions options;
+  options.voltage_range = {6, 9};
+  test::expectThrowWith<DeviceError>(
+      [&] { GalvoLaserController c(std::make_unique<ScriptedLink>(board), options); },
+      "does not overlap");
+  options.voltage_range = {1, -1};
+  EXPECT_THROW(GalvoLaserController(std::make_unique<ScriptedLink>(board), options),
+               std::invalid_argument);
+}
+
 // ---- serial, over a pty ----
 
 // A pseudo-terminal: the master side plays the board, the slave path is the "serial port".
