@@ -256,6 +256,62 @@ const std::vector<Command>& commands() {
        "triangulation into the organized cloud on all cores. JSON: fps, width, height,\n"
        "frames, threads, valid_fraction.\n",
        runBenchScan},
+      {"camera list", "list the cameras Aravis (GigE Vision, USB3 Vision) and V4L2 see",
+       "usage: stria camera list [--json]\n"
+       "\n"
+       "  --json   {cameras: [{id, backend, vendor, model, serial, address, protocol}], count};\n"
+       "           id is what --device takes\n",
+       runCameraList},
+      {"camera grab", "grab frames from a camera into a folder",
+       "usage: stria camera grab --device ID --count N --out DIR [--exposure-us X] [--gain-db G]\n"
+       "                         [--pixel-format Mono8|Mono12|Mono16] [--trigger "
+       "free-run|software]\n"
+       "                         [--packet-size BYTES] [--json]\n"
+       "\n"
+       "  --device ID      aravis:<device id | IP | serial> (a bare id means Aravis),\n"
+       "                   v4l2:/dev/videoN, or folder:DIR (replay); see stria camera list\n"
+       "  --count N        frames to grab (default 10)\n"
+       "  --out DIR        frame_NNNN.png and frames.yaml (timestamps, ids, exposure); frames\n"
+       "                   grabbed before an error stay there\n"
+       "  --trigger T      free-run (default: the camera's frame rate) or software (one exposure\n"
+       "                   per frame)\n"
+       "  --packet-size B  GigE packet size (default: negotiated)\n"
+       "  --json           {frames, dropped, fps, width, height, pixel_format, seconds, device, "
+       "out}\n",
+       runCameraGrab},
+      {"bench acquisition",
+       "frames/s from a camera through Stria's acquisition + stripe extraction",
+       "usage: stria bench acquisition --device ID [--width W] [--height H] [--frame-rate HZ]\n"
+       "                               [--seconds S] [--no-reference] [--json]\n"
+       "\n"
+       "Streams from the Aravis camera ID (free run at HZ, default 100, W x H default 1280x1024)\n"
+       "for S seconds (default 5), extracting the stripe of every frame; then runs Aravis's own\n"
+       "arv-camera-test-0.8 on the same camera with the same size and rate for comparison.\n"
+       "  --json   {fps, reference_fps, ratio, requested_fps, frames, dropped,\n"
+       "           stripe_points_per_frame, width, height, reference_command}\n",
+       runBenchAcquisition},
+      {"virtual-cell", "serve the virtual rig over the real device protocols (camera, galvo, UR)",
+       "usage: stria virtual-cell [--rig RIG.yaml] [--interface lo] [--galvo-port P]\n"
+       "                          [--rtde-port P] [--secondary-port P] [--camera-serial S]\n"
+       "                          [--seed N] [--no-noise] [--board-off] [--json]\n"
+       "\n"
+       "Serves the rig's camera as a GigE Vision camera (Aravis fake-camera protocol; each frame\n"
+       "renders the current board or object pose, galvo voltage and laser state), the galvo and\n"
+       "laser over the line protocol (docs/galvo-laser-protocol.md) on TCP, and the robot as a\n"
+       "Universal Robots controller (RTDE + secondary interface, docs/ur-backend.md). Prints the\n"
+       "endpoints and runs until SIGINT / SIGTERM or 'quit' on stdin. Operator actions on stdin:\n"
+       "'board on', 'board off' (the calibration board on the tool), 'status'.\n"
+       "\n"
+       "  --interface I     network interface or IPv4 address for the camera (default lo); one\n"
+       "                    GigE Vision camera per interface (UDP 3956)\n"
+       "  --galvo-port P    galvo/laser TCP port (default 5020; 0 = any free port)\n"
+       "  --rtde-port P     UR RTDE port (default 30004; 0 = any free port)\n"
+       "  --secondary-port P UR secondary interface port (default 30002; 0 = any free port)\n"
+       "  --no-noise        no sensor noise, robot repeatability or galvo jitter\n"
+       "  --board-off       start with the board removed from the tool\n"
+       "  --json            print the endpoints as one JSON line: {rig, camera, camera_address,\n"
+       "                    galvo, robot_host, rtde_port, secondary_port, pid}\n",
+       runVirtualCell},
   };
   return table;
 }

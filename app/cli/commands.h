@@ -31,5 +31,9 @@ int runCalibrateHandEye(Args& args);
 int runLocate(Args& args);
 int runMove(Args& args);
 int runGui(Args& args);
+int runCameraList(Args& args);
+int runCameraGrab(Args& args);
+int runBenchAcquisition(Args& args);
+int runVirtualCell(Args& args);
 
 }  // namespace stria::cli

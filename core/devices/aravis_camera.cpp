@@ -562,6 +562,11 @@ AravisCamera::Statistics AravisCamera::statistics() const {
   return s;
 }
 
+uint64_t AravisCamera::droppedFrames() const {
+  const Statistics s = statistics();
+  return s.failures + s.underruns;
+}
+
 void AravisCamera::reconnect() {
   std::lock_guard lock(impl_->mutex);
   impl_->reconnect();

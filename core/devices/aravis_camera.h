@@ -51,6 +51,7 @@ class AravisCamera : public Camera {
   void setRoi(const cv::Rect& roi) override;
   TriggerMode triggerMode() const override;
   void setTriggerMode(TriggerMode mode) override;
+  uint64_t droppedFrames() const override;
 
   // GenICam features by name, for what the interface does not cover (alias-aware for the common
   // ones). Throw DeviceError naming the feature and the camera.

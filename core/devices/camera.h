@@ -59,6 +59,8 @@ class Camera {
   virtual void setRoi(const cv::Rect& roi);
   virtual TriggerMode triggerMode() const { return TriggerMode::Software; }
   virtual void setTriggerMode(TriggerMode mode);
+  // Frames the camera sent that never arrived complete (lost packets, no free buffer).
+  virtual uint64_t droppedFrames() const { return 0; }
 };
 
 }  // namespace stria::devices

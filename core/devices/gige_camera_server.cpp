@@ -62,9 +62,14 @@ struct GigeFill {
       const int h = static_cast<int>(arv_buffer_get_image_height(buffer));
       size_t size = 0;
       auto* out = static_cast<uint8_t*>(const_cast<void*>(arv_buffer_get_data(buffer, &size)));
+      // Before it is sent the buffer reports no received bytes: its capacity is the payload the
+      // fake camera allocated it with.
+      if (size == 0) size = arv_fake_camera_get_payload(arv_gv_fake_camera_get_fake_camera(s.gv));
       const bool wide = format == ARV_PIXEL_FORMAT_MONO_16;
       const size_t bytes = static_cast<size_t>(w) * h * (wide ? 2 : 1);
-      if (!out || size < bytes) throw DeviceError("frame buffer too small");
+      if (!out || size < bytes)
+        throw DeviceError("frame buffer of " + std::to_string(size) + " bytes is too small for " +
+                          std::to_string(w) + "x" + std::to_string(h));
       cv::Mat image = frame.image;
       if (image.size() != cv::Size(w, h)) {
         // The client chose a region: serve the matching part of the sensor (offsets ignored).

@@ -1,0 +1,97 @@
+// `stria virtual-cell`: the virtual rig served over the real device protocols until SIGINT /
+// SIGTERM (or "quit" on stdin). Operator actions arrive on stdin, one per line: "board on" and
+// "board off" mount and remove the calibration board on the tool.
+#include <signal.h>
+
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "app/cli/commands.h"
+#include "app/cli/common.h"
+#include "core/devices/virtual_cell_service.h"
+
+namespace stria::cli {
+namespace {
+
+// Reads operator commands until EOF (EOF itself changes nothing: the cell may run detached).
+void operatorLoop(devices::VirtualCellService& service) {
+  devices::VirtualCell& cell = service.cell();
+  std::string line;
+  while (std::getline(std::cin, line)) {
+    if (line == "board on" || line == "board off") {
+      cell.setBoardMounted(line == "board on");
+      std::printf("board %s\n", cell.boardMounted() ? "mounted" : "removed");
+    } else if (line == "status") {
+      std::printf("%s\n", service.statusLine().c_str());
+    } else if (line == "quit") {
+      kill(getpid(), SIGTERM);
+      return;
+    } else if (!line.empty()) {
+      std::printf("unknown operator command '%s' (board on, board off, status, quit)\n",
+                  line.c_str());
+    }
+    std::fflush(stdout);
+  }
+}
+
+}  // namespace
+
+int runVirtualCell(Args& args) {
+  sim::Rig rig = rigOption(args);
+  devices::VirtualCellServiceOptions o;
+  if (auto i = args.value("--interface")) o.interface = *i;
+  o.galvo_port = static_cast<int>(args.integer("--galvo-port", o.galvo_port));
+  o.rtde_port = static_cast<int>(args.integer("--rtde-port", o.rtde_port));
+  o.secondary_port = static_cast<int>(args.integer("--secondary-port", o.secondary_port));
+  if (auto s = args.value("--camera-serial")) o.camera_serial = *s;
+  o.cell.seed = static_cast<uint64_t>(args.integer("--seed", 1));
+  o.cell.noise = !args.flag("--no-noise");
+  const bool board_off = args.flag("--board-off");
+  const bool json = args.flag("--json");
+  args.finish();
+  for (int port : {o.galvo_port, o.rtde_port, o.secondary_port})
+    if (port < 0 || port > 65535) throw UsageError("virtual-cell: ports must be 0..65535");
+
+  // Block the stop signals before any server thread starts (threads inherit the mask), so
+  // sigwait below is the only place they arrive.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  const std::string rig_name = rig.name;
+  devices::VirtualCellService service(std::move(rig), o);
+  service.cell().setBoardMounted(!board_off);
+  const devices::VirtualCellEndpoints e = service.endpoints();
+  if (json) {
+    std::printf("%s\n", nlohmann::json{{"rig", rig_name},
+                                       {"camera", e.camera_id},
+                                       {"camera_address", e.camera_address},
+                                       {"galvo", e.galvo_url},
+                                       {"robot_host", e.robot_host},
+                                       {"rtde_port", e.rtde_port},
+                                       {"secondary_port", e.secondary_port},
+                                       {"pid", getpid()}}
+                            .dump()
+                            .c_str());
+  } else {
+    std::printf("virtual cell '%s' serving (pid %d):\n", rig_name.c_str(), getpid());
+    std::printf("  camera  %s  (GigE Vision at %s)\n", e.camera_id.c_str(),
+                e.camera_address.c_str());
+    std::printf("  galvo   %s  (galvo/laser line protocol)\n", e.galvo_url.c_str());
+    std::printf("  robot   %s  RTDE %d, secondary %d  (Universal Robots)\n", e.robot_host.c_str(),
+                e.rtde_port, e.secondary_port);
+    std::printf("stdin: 'board on' / 'board off' / 'status' / 'quit'; Ctrl-C stops\n");
+  }
+  std::fflush(stdout);
+  std::thread(operatorLoop, std::ref(service)).detach();
+  int signal = 0;
+  sigwait(&stop_signals, &signal);
+  std::printf("virtual cell stopping (%s)\n", signal == SIGINT ? "SIGINT" : "SIGTERM");
+  std::fflush(stdout);
+  return 0;
+}
+
+}  // namespace stria::cli

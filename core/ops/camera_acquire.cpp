@@ -1,0 +1,241 @@
+#include "core/ops/camera_acquire.h"
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <fstream>
+#include <mutex>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "core/devices/aravis_camera.h"
+#include "core/io/atomic_write.h"
+#include "core/stripe/stripe.h"
+
+namespace stria::ops {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string frameName(int i) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04d.png", i);
+  return name;
+}
+
+// Writes frames on its own thread; the grab loop only queues them.
+class FrameWriter {
+ public:
+  explicit FrameWriter(std::filesystem::path out) : out_(std::move(out)) {
+    thread_ = std::thread([this] { run(); });
+  }
+  ~FrameWriter() { finish(); }
+  void push(int index, const devices::Frame& frame) {
+    std::lock_guard lock(mutex_);
+    queue_.emplace_back(index, frame);
+    cv_.notify_one();
+  }
+  // Waits for every queued frame; rethrows the first write error.
+  void finish() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+      cv_.notify_one();
+    }
+    if (thread_.joinable()) thread_.join();
+    if (!error_.empty()) {
+      const std::string e = error_;
+      error_.clear();
+      throw std::runtime_error(e);
+    }
+  }
+  const std::vector<std::pair<int, devices::Frame>>& written() const { return written_; }
+
+ private:
+  void run() {
+    while (true) {
+      std::unique_lock lock(mutex_);
+      cv_.wait(lock, [&] { return done_ || !queue_.empty(); });
+      if (queue_.empty()) return;
+      auto [index, frame] = std::move(queue_.front());
+      queue_.pop_front();
+      lock.unlock();
+      try {
+        writeImageAtomic(out_ / frameName(index), frame.image);
+        frame.image.release();
+        written_.emplace_back(index, std::move(frame));
+        writeIndex();
+      } catch (const std::exception& e) {
+        if (error_.empty()) error_ = e.what();
+      }
+    }
+  }
+  // frames.yaml lists exactly the frames on disk, rewritten after each.
+  void writeIndex() {
+    writeYamlAtomic(out_ / "frames.yaml", [&](cv::FileStorage& fs) {
+      fs << "frames"
+         << "[";
+      for (const auto& [index, f] : written_) {
+        fs << "{"
+           << "file" << frameName(index) << "id" << static_cast<double>(f.id) << "timestamp_s"
+           << f.timestamp_s << "device_timestamp_ns" << static_cast<double>(f.device_timestamp_ns)
+           << "exposure_us" << f.exposure_us << "gain_db" << f.gain_db << "pixel_format"
+           << f.pixel_format << "bit_depth" << f.bit_depth << "}";
+      }
+      fs << "]";
+    });
+  }
+  std::filesystem::path out_;
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<std::pair<int, devices::Frame>> queue_;
+  std::vector<std::pair<int, devices::Frame>> written_;
+  bool done_ = false;
+  std::string error_;
+};
+
+// Runs `argv` for `seconds`, then SIGINT; returns what it printed.
+std::string runFor(const std::vector<std::string>& argv, double seconds) {
+  int out[2];
+  if (pipe(out) != 0) throw std::runtime_error("pipe failed");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    dup2(out[1], 1);
+    dup2(out[1], 2);
+    close(out[0]);
+    std::vector<char*> args;
+    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
+    _exit(127);
+  }
+  close(out[1]);
+  std::string text;
+  std::thread reader([&] {
+    char buffer[4096];
+    ssize_t n;
+    while ((n = read(out[0], buffer, sizeof buffer)) > 0) text.append(buffer, n);
+  });
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  reader.join();
+  close(out[0]);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+    throw std::runtime_error(argv[0] + " is not installed (Debian package aravis-tools)");
+  return text;
+}
+
+// arv-camera-test prints one "<n> frame/s" line per second: the median of the steady ones.
+double referenceFps(const std::string& text) {
+  std::vector<double> rates;
+  const std::regex line(R"((\d+(?:\.\d+)?) frame/s)");
+  for (std::sregex_iterator it(text.begin(), text.end(), line), end; it != end; ++it)
+    rates.push_back(std::stod((*it)[1]));
+  if (rates.size() > 2) rates.erase(rates.begin());  // the first second includes the start
+  if (rates.empty()) return 0;
+  std::sort(rates.begin(), rates.end());
+  return rates[rates.size() / 2];
+}
+
+}  // namespace
+
+GrabResult grabToFolder(devices::Camera& camera, int count, const std::filesystem::path& out,
+                        const Progress& progress) {
+  if (count < 1) throw std::invalid_argument("grab: the frame count must be >= 1");
+  std::filesystem::create_directories(out);
+  GrabResult r;
+  const uint64_t dropped_before = camera.droppedFrames();
+  FrameWriter writer(out);
+  const auto t0 = Clock::now();
+  std::string failure;
+  try {
+    for (int i = 0; i < count; ++i) {
+      devices::Frame frame = camera.grab();
+      if (i == 0) {
+        r.width = frame.image.cols;
+        r.height = frame.image.rows;
+        r.pixel_format = frame.pixel_format;
+      }
+      writer.push(i, frame);
+      ++r.frames;
+      reportProgress(progress, (i + 1.0) / count, "grabbing frames");
+    }
+  } catch (const Cancelled&) {
+    writer.finish();  // keep what was grabbed
+    throw;
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+  r.seconds = secondsSince(t0);
+  r.fps = r.frames > 1 ? r.frames / r.seconds : 0;
+  r.dropped = camera.droppedFrames() - dropped_before;
+  writer.finish();
+  for (const auto& [index, frame] : writer.written()) r.files.push_back(out / frameName(index));
+  if (!failure.empty())
+    throw devices::DeviceError(failure + " (after " + std::to_string(r.frames) +
+                               " frames; they are in " + out.string() + ")");
+  return r;
+}
+
+AcquisitionBenchResult measureAcquisition(const AcquisitionBenchOptions& o) {
+  AcquisitionBenchResult r;
+  r.requested_fps = o.frame_rate_hz;
+  {
+    devices::AravisOptions aravis;
+    aravis.trigger = devices::TriggerMode::FreeRun;
+    devices::AravisCamera camera(o.device, aravis);
+    camera.setRoi({0, 0, o.width, o.height});
+    camera.setFeature("AcquisitionFrameRate", std::to_string(o.frame_rate_hz));
+    const uint64_t dropped_before = camera.droppedFrames();
+    StripeOptions stripe;
+    double points = 0;
+    camera.grab(2000);  // the stream is up
+    const auto t0 = Clock::now();
+    while (secondsSince(t0) < o.seconds) {
+      const devices::Frame frame = camera.grab(2000);
+      points += static_cast<double>(extractStripe(frame.image, stripe).points.size());
+      ++r.frames;
+    }
+    const double elapsed = secondsSince(t0);
+    r.fps = r.frames / elapsed;
+    r.dropped = camera.droppedFrames() - dropped_before;
+    r.stripe_points_per_frame = r.frames ? points / r.frames : 0;
+    r.width = camera.size().width;
+    r.height = camera.size().height;
+  }
+  if (!o.reference_program.empty()) {
+    std::vector<std::string> argv = {o.reference_program,
+                                     "-n",
+                                     o.device,
+                                     "-f",
+                                     std::to_string(o.frame_rate_hz),
+                                     "-w",
+                                     std::to_string(o.width),
+                                     "-h",
+                                     std::to_string(o.height),
+                                     "--no-packet-socket",
+                                     "-a"};
+    std::ostringstream cmd;
+    for (const auto& a : argv) cmd << (cmd.tellp() > 0 ? " " : "") << a;
+    r.reference_command = cmd.str();
+    // One more second: arv-camera-test's first line covers its start-up.
+    r.reference_fps = referenceFps(runFor(argv, o.seconds + 1.0));
+    r.ratio = r.reference_fps > 0 ? r.fps / r.reference_fps : 0;
+  }
+  return r;
+}
+
+}  // namespace stria::ops
