@@ -9,7 +9,8 @@ else()
   message(WARNING "Stria shared sample data not found at ${STRIA_SHARED_DATA_DIR}: real-data tests will skip")
 endif()
 
-add_library(stria_test_support STATIC support/test_support.cpp support/child_process.cpp)
+add_library(stria_test_support STATIC support/test_support.cpp support/child_process.cpp
+            support/board_stations.cpp)
 target_include_directories(stria_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(stria_test_support PUBLIC stria_core GTest::gtest)
 target_compile_definitions(stria_test_support PUBLIC
@@ -35,7 +36,7 @@ endforeach()
 # Tests through real device protocols on loopback (Aravis against a fake GigE Vision camera,
 # the virtual cell out of process). GigE Vision's control port (UDP 3956) takes one camera per
 # interface, so these never run in parallel with each other.
-file(GLOB cell_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cell/*_test.cpp")
+file(GLOB cell_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cell/*.cpp")
 if(cell_test_sources)
   add_executable(cell_tests ${cell_test_sources})
   target_link_libraries(cell_tests PRIVATE stria_test_support GTest::gtest_main)

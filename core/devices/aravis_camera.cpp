@@ -290,6 +290,18 @@ struct AravisCamera::Impl {
     open();
   }
 
+  // Before any use: a camera lost earlier is reopened (once per call), or a DeviceError says so.
+  void ensureOpen() {
+    if (camera && !control_lost) return;
+    if (!options.reconnect) throw DeviceError(who() + ": disconnected");
+    try {
+      reconnect();
+    } catch (const DeviceError& e) {
+      close();
+      throw DeviceError(who() + ": disconnected, and reconnecting failed: " + e.what());
+    }
+  }
+
   // True when the camera still answers on its control channel.
   bool answers() {
     if (control_lost || !camera) return false;
@@ -400,6 +412,7 @@ cv::Size AravisCamera::size() const {
 
 int AravisCamera::bitDepth() const {
   std::lock_guard lock(impl_->mutex);
+  impl_->ensureOpen();
   if (!impl_->camera) return 8;
   const auto mono = monoFormat(arv_camera_get_pixel_format(impl_->camera, nullptr));
   return mono ? mono->bit_depth : 8;
@@ -407,6 +420,7 @@ int AravisCamera::bitDepth() const {
 
 double AravisCamera::exposureUs() const {
   std::lock_guard lock(impl_->mutex);
+  impl_->ensureOpen();
   GError* error = nullptr;
   const double us = arv_camera_get_exposure_time(impl_->camera, &error);
   if (error) impl_->fail("cannot read the exposure time", error);
@@ -415,6 +429,7 @@ double AravisCamera::exposureUs() const {
 
 std::pair<double, double> AravisCamera::exposureRangeUs() const {
   std::lock_guard lock(impl_->mutex);
+  impl_->ensureOpen();
   GError* error = nullptr;
   double lo = 0, hi = 0;
   arv_camera_get_exposure_time_bounds(impl_->camera, &lo, &hi, &error);
@@ -430,6 +445,7 @@ void AravisCamera::setExposureUs(double us) {
     throw DeviceError(m.str());
   }
   std::lock_guard lock(impl_->mutex);
+  impl_->ensureOpen();
   GError* error = nullptr;
   arv_camera_set_exposure_time(impl_->camera, us, &error);
   if (error) impl_->fail("cannot set the exposure time", error);
@@ -438,6 +454,7 @@ void AravisCamera::setExposureUs(double us) {
 
 double AravisCamera::gainDb() const {
   std::lock_guard lock(impl_->mutex);
+  impl_->ensureOpen();
   GError* error = nullptr;
   const double g = arv_camera_get_gain(impl_->camera, &error);
   if (error) impl_->fail("cannot read the gain", error);
@@ -446,6 +463,7 @@ double AravisCamera::gainDb() const {
 
 void AravisCamera::setGainDb(double db) {
   std::lock_guard lock(impl_->mutex);
+  impl_->ensureOpen();
   GError* error = nullptr;
   double lo = 0, hi = 0;
   arv_camera_get_gain_bounds(impl_->camera, &lo, &hi, &error);
@@ -486,12 +504,14 @@ Frame AravisCamera::grab(int timeout_ms) {
 
 std::string AravisCamera::pixelFormat() const {
   std::lock_guard lock(impl_->mutex);
+  impl_->ensureOpen();
   const char* f = arv_camera_get_pixel_format_as_string(impl_->camera, nullptr);
   return f ? f : "";
 }
 
 void AravisCamera::setPixelFormat(const std::string& format) {
   std::lock_guard lock(impl_->mutex);
+  impl_->ensureOpen();
   Impl& s = *impl_;
   s.withStreamStopped([&] {
     GError* error = nullptr;
@@ -506,6 +526,7 @@ void AravisCamera::setPixelFormat(const std::string& format) {
 
 cv::Rect AravisCamera::roi() const {
   std::lock_guard lock(impl_->mutex);
+  impl_->ensureOpen();
   gint x = 0, y = 0, w = 0, h = 0;
   GError* error = nullptr;
   arv_camera_get_region(impl_->camera, &x, &y, &w, &h, &error);
@@ -515,6 +536,7 @@ cv::Rect AravisCamera::roi() const {
 
 void AravisCamera::setRoi(const cv::Rect& r) {
   std::lock_guard lock(impl_->mutex);
+  impl_->ensureOpen();
   Impl& s = *impl_;
   s.withStreamStopped([&] {
     GError* error = nullptr;
@@ -531,6 +553,7 @@ TriggerMode AravisCamera::triggerMode() const {
 
 void AravisCamera::setTriggerMode(TriggerMode mode) {
   std::lock_guard lock(impl_->mutex);
+  impl_->ensureOpen();
   Impl& s = *impl_;
   s.options.trigger = mode;
   s.withStreamStopped([&] { s.applyTrigger(); });
@@ -540,12 +563,14 @@ void AravisCamera::setTriggerMode(TriggerMode mode) {
 
 void AravisCamera::setFeature(const std::string& name, const std::string& value) {
   std::lock_guard lock(impl_->mutex);
+  impl_->ensureOpen();
   impl_->setFeatureNow(name, value);
   impl_->features.emplace_back(name, value);
 }
 
 std::string AravisCamera::feature(const std::string& name) const {
   std::lock_guard lock(impl_->mutex);
+  impl_->ensureOpen();
   return impl_->featureNow(name);
 }
 

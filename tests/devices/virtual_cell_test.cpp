@@ -19,6 +19,7 @@
 #include "core/devices/virtual_cell.h"
 #include "core/sim/rig.h"
 #include "core/sim/view_plan.h"
+#include "support/board_stations.h"
 #include "support/expect_throw.h"
 
 namespace stria::devices {
@@ -65,16 +66,7 @@ struct BoardStation {
   Pose T_cam_board;
   Eigen::VectorXd joints;
 };
-std::optional<Eigen::VectorXd> jointsForBoard(const sim::Rig& rig, const Pose& T_cam_board,
-                                              const Eigen::VectorXd& seed) {
-  for (const auto& p : sim::boardOutline(rig.board))
-    if ((rig.camera.T_base_cam * T_cam_board * p).z() < 30) return std::nullopt;  // above table
-  const Pose T_base_flange =
-      rig.camera.T_base_cam * T_cam_board * rig.robot.T_flange_board.inverse();
-  const auto q = rig.robot.nominal.inverse(T_base_flange, seed);
-  if (!q || !rig.robot.nominal.withinLimits(*q)) return std::nullopt;
-  return q;
-}
+using test::jointsForBoard;
 BoardStation boardStation(const sim::Rig& rig) {
   sim::BoardViewPlanOptions plan;
   plan.views = 1;

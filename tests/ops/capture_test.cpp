@@ -23,6 +23,7 @@
 #include "core/ops/capture.h"
 #include "core/sim/rig.h"
 #include "core/sim/view_plan.h"
+#include "support/board_stations.h"
 #include "support/expect_throw.h"
 #include "support/test_support.h"
 
@@ -104,18 +105,11 @@ Progress cancelAt(int stop_at, int* calls) {
 }
 
 // Robot joints that hold the board at T_cam_board (rig truth for planning; nominal IK, as the
-// workbench would plan), within the joint limits and above the table.
+// workbench would plan), within the joint limits, above the table, on the seed's arm
+// configuration so the moves between views are short.
 std::optional<Eigen::VectorXd> jointsForBoard(const sim::Rig& rig, const Pose& T_cam_board,
                                               const Eigen::VectorXd& seed) {
-  for (const auto& p : sim::boardOutline(rig.board))
-    if ((rig.camera.T_base_cam * T_cam_board * p).z() < 30) return std::nullopt;
-  const Pose T_base_flange =
-      rig.camera.T_base_cam * T_cam_board * rig.robot.T_flange_board.inverse();
-  const auto q = rig.robot.nominal.inverse(T_base_flange, seed);
-  if (!q || !rig.robot.nominal.withinLimits(*q)) return std::nullopt;
-  // Stay on the seed's arm configuration so the moves between views are short.
-  if ((*q - seed).cwiseAbs().maxCoeff() > 100 * kDeg) return std::nullopt;
-  return q;
+  return test::jointsForBoard(rig, T_cam_board, seed, 100 * kDeg);
 }
 
 TEST(Capture, OpenSessionWritesInfoAndRefusesAnotherBoard) {
@@ -473,34 +467,7 @@ std::vector<Eigen::VectorXd> calibrationStations(const sim::Rig& rig) {
   plan.min_tilt_deg = 20;
   plan.max_tilt_deg = 40;
   plan.seed = 5;
-  // The arm configuration of a square-on central view seeds all the others.
-  sim::BoardViewPlanOptions square = plan;
-  square.views = 1;
-  square.min_tilt_deg = square.max_tilt_deg = 0;
-  const Eigen::VectorXd home = rig.robot.home_joints;
-  const Pose T_square = sim::planBoardViews(rig, square, [&](const Pose& T) {
-                          return jointsForBoard(rig, T, home).has_value();
-                        }).at(0);
-  const Eigen::VectorXd seed = *jointsForBoard(rig, T_square, home);
-  std::vector<Eigen::VectorXd> left;
-  for (const Pose& T : sim::planBoardViews(
-           rig, plan, [&](const Pose& T) { return jointsForBoard(rig, T, seed).has_value(); }))
-    left.push_back(*jointsForBoard(rig, T, seed));
-  const DhRobot& robot = rig.robot.nominal;
-  auto cost = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-    const double mm = (robot.forward(a).translation() - robot.forward(b).translation()).norm();
-    return std::max((a - b).cwiseAbs().maxCoeff() / (30 * kDeg), mm / 250);
-  };
-  std::vector<Eigen::VectorXd> order{left[0]};
-  left.erase(left.begin());
-  while (!left.empty()) {
-    size_t best = 0;
-    for (size_t i = 1; i < left.size(); ++i)
-      if (cost(order.back(), left[i]) < cost(order.back(), left[best])) best = i;
-    order.push_back(left[best]);
-    left.erase(left.begin() + static_cast<long>(best));
-  }
-  return order;
+  return test::boardStations(rig, plan);
 }
 
 // Camera calibration from views captured with the virtual devices, the robot driven from station

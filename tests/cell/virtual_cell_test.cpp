@@ -1,0 +1,161 @@
+// `stria virtual-cell` out of process, driven only through the real drivers (Aravis GigE
+// Vision camera, the galvo/laser line protocol over TCP, the UR RTDE + secondary interface):
+// the whole method gives the same result as on the in-process virtual rig; and a camera that
+// dies mid-scan stops the scan cleanly, keeps the frames and lets a retry work.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cell/cell_workflow.h"
+#include "cell/fake_gige_camera.h"
+#include "core/devices/device_set.h"
+#include "core/devices/virtual_cell.h"
+#include "core/io/laser_capture.h"
+#include "core/ops/capture.h"
+#include "support/child_process.h"
+#include "support/test_support.h"
+
+namespace stria::test {
+namespace {
+namespace fs = std::filesystem;
+
+size_t countOf(const std::string& text, const std::string& needle) {
+  size_t n = 0;
+  for (size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++n;
+  return n;
+}
+
+// The virtual cell as a separate process, and the endpoints it printed.
+class VirtualCellProcess {
+ public:
+  explicit VirtualCellProcess(const fs::path& log)
+      : process_({STRIA_BINARY, "virtual-cell", "--galvo-port", "0", "--rtde-port", "0",
+                  "--secondary-port", "0", "--json"},
+                 log) {
+    if (!process_.waitForOutput("\"pid\"", 30))
+      throw std::runtime_error("stria virtual-cell did not start: " + process_.output());
+    const std::string out = process_.output();
+    endpoints_ =
+        nlohmann::json::parse(out.substr(out.find('{'), out.find('}') - out.find('{') + 1));
+  }
+  devices::DeviceConfig config() const {
+    devices::DeviceConfig c;
+    c.camera = endpoints_["camera"];
+    c.galvo = endpoints_["galvo"];
+    c.robot = "ur://" + endpoints_["robot_host"].get<std::string>() + ":" +
+              std::to_string(endpoints_["rtde_port"].get<int>()) + ":" +
+              std::to_string(endpoints_["secondary_port"].get<int>());
+    return c;
+  }
+  // The operator mounts or removes the board; returns when the cell has done it.
+  void setBoard(bool mounted) {
+    const std::string done = mounted ? "board mounted" : "board removed";
+    const size_t before = countOf(process_.output(), done);
+    process_.writeLine(mounted ? "board on" : "board off");
+    for (int i = 0; i < 200 && countOf(process_.output(), done) == before; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (countOf(process_.output(), done) == before)
+      throw std::runtime_error("virtual cell did not answer '" + done + "'");
+  }
+  ChildProcess& process() { return process_; }
+
+ private:
+  ChildProcess process_;
+  nlohmann::json endpoints_;
+};
+
+void printResult(const char* name, const CellWorkflowResult& r) {
+  std::printf(
+      "%s: fx %.3f fy %.3f rms %.4f px, galvo rms %.4f mm, %d valid points, vertex (%.4f, %.4f, "
+      "%.4f) mm\n  timings: %s\n",
+      name, r.fx, r.fy, r.camera_rms_px, r.galvo_rms_mm, r.valid_points, r.vertex_base.x(),
+      r.vertex_base.y(), r.vertex_base.z(), r.timings.c_str());
+}
+
+TEST(VirtualCellProcess, RealDriversAgreeWithTheInProcessRig) {
+  const sim::Rig rig = sim::builtinPaperRig();
+  TempDir tmp("stria-cell");
+
+  devices::VirtualCell local(rig);
+  const auto park = local.parkJoints();
+  ASSERT_TRUE(park.has_value());
+  const CellWorkflowResult in_process = runCellWorkflow(
+      {&local.camera(), &local.galvo(), &local.laser(), &local.robot()}, rig,
+      [&](bool on) { local.setBoardMounted(on); }, *park, tmp / "in_process");
+  printResult("in process", in_process);
+
+  VirtualCellProcess cell(tmp / "virtual_cell.log");
+  devices::DeviceSet real(cell.config(), rig);
+  ASSERT_EQ(real.virtualCell(), nullptr) << "every device must go through a real driver";
+  const CellWorkflowResult remote = runCellWorkflow(
+      {real.camera(), real.galvo(), real.laser(), real.robot()}, rig,
+      [&](bool on) { cell.setBoard(on); }, *park, tmp / "remote");
+  printResult("through the virtual cell", remote);
+  std::printf("%s\n", real.summary().c_str());
+
+  EXPECT_LT((remote.vertex_base - in_process.vertex_base).norm(), 0.1);
+  EXPECT_LT(
+      (remote.T_base_flange_planned.translation() - in_process.T_base_flange_planned.translation())
+          .norm(),
+      0.1);
+  EXPECT_LT((remote.T_base_cam.translation() - in_process.T_base_cam.translation()).norm(), 0.1);
+  EXPECT_NEAR(remote.fx, in_process.fx, 1e-3 * in_process.fx);
+  // The robot got there (within its repeatability), and the vertex is the prism's.
+  EXPECT_LT(
+      (remote.T_base_flange_reached.translation() - remote.T_base_flange_planned.translation())
+          .norm(),
+      0.5);
+  EXPECT_GT(remote.valid_points, 1000);
+  EXPECT_EQ(cell.process().stop(), 0) << "the virtual cell stops cleanly on SIGTERM";
+}
+
+// The scan's camera is a GigE Vision camera that is killed mid-sweep (the galvo and laser are the
+// in-process virtual ones): the sweep ends with a clear error naming the camera, the frames
+// taken stay on disk and in the index, and once the camera is back a retry completes.
+TEST(VirtualCellProcess, CameraKilledMidScanKeepsTheFramesAndARetryWorks) {
+  TempDir tmp("stria-cell-fault");
+  FakeGigeCamera fake(tmp / "fake.log");
+  devices::AravisCamera camera(kFakeCameraId);
+  devices::VirtualCell cell(sim::builtinPaperRig());
+  const ops::CaptureDevices d{&camera, &cell.galvo(), &cell.laser(), nullptr};
+  const fs::path session = tmp / "session";
+  ops::openCaptureSession(session, d, "chessboard:9x6:25");
+  ops::ScanSweepPlan plan;
+  plan.name = "scan_000";
+  plan.steps = 60;
+  std::atomic<int> frames{0};
+  std::string error;
+  try {
+    ops::captureScanSweep(d, session, plan, {}, [&](int, double, const cv::Mat&) {
+      if (++frames == 20) fake.stop();  // the camera dies (power, cable) after 20 frames
+    });
+  } catch (const devices::DeviceError& e) {
+    error = e.what();
+  }
+  std::printf("error: %s\n", error.c_str());
+  ASSERT_FALSE(error.empty()) << "the sweep must stop with an error";
+  EXPECT_NE(error.find("GV01"), std::string::npos) << error;
+  EXPECT_NE(error.find("lost"), std::string::npos) << error;
+  EXPECT_FALSE(cell.laser().isOn()) << "the laser is switched off when the sweep fails";
+  // The session is readable and the index lists exactly the frames on disk.
+  const fs::path sweep = session / "scan" / "scan_000";
+  const LaserCaptureIndex index = readLaserCaptureIndex(sweep / "scan.yaml");
+  int on_disk = 0;
+  for (const auto& e : fs::directory_iterator(sweep))
+    if (e.path().filename().string().rfind("frame_", 0) == 0) ++on_disk;
+  EXPECT_EQ(static_cast<int>(index.files.size()), on_disk);
+  EXPECT_GE(on_disk, 20);
+  EXPECT_LT(on_disk, 60);
+
+  fake.start();
+  plan.name = "scan_001";
+  const fs::path retry = ops::captureScanSweep(d, session, plan);
+  EXPECT_EQ(readLaserCaptureIndex(retry / "scan.yaml").files.size(), 60u);
+  EXPECT_GE(camera.statistics().reconnects, 1);
+}
+
+}  // namespace
+}  // namespace stria::test
