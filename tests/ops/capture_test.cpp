@@ -104,14 +104,6 @@ Progress cancelAt(int stop_at, int* calls) {
   return [=](double, std::string_view) { return (*calls)++ != stop_at; };
 }
 
-// Robot joints that hold the board at T_cam_board (rig truth for planning; nominal IK, as the
-// workbench would plan), within the joint limits, above the table, on the seed's arm
-// configuration so the moves between views are short.
-std::optional<Eigen::VectorXd> jointsForBoard(const sim::Rig& rig, const Pose& T_cam_board,
-                                              const Eigen::VectorXd& seed) {
-  return test::jointsForBoard(rig, T_cam_board, seed, 100 * kDeg);
-}
-
 TEST(Capture, OpenSessionWritesInfoAndRefusesAnotherBoard) {
   test::TempDir tmp("stria-capture");
   VirtualCell cell(sim::builtinPaperRig(), quiet());
