@@ -100,15 +100,19 @@ int runBenchAcquisition(Args& args) {
   o.height = static_cast<int>(args.integer("--height", o.height));
   o.frame_rate_hz = args.number("--frame-rate", o.frame_rate_hz);
   o.seconds = args.number("--seconds", o.seconds);
+  o.rounds = static_cast<int>(args.integer("--rounds", o.rounds));
   if (args.flag("--no-reference")) o.reference_program.clear();
   const bool json = args.flag("--json");
   args.finish();
-  if (o.seconds <= 0 || o.frame_rate_hz <= 0)
-    throw UsageError("bench acquisition: --seconds and --frame-rate must be > 0");
+  if (o.seconds <= 0 || o.frame_rate_hz <= 0 || o.rounds < 1)
+    throw UsageError("bench acquisition: --seconds, --frame-rate and --rounds must be > 0");
   const ops::AcquisitionBenchResult r = ops::measureAcquisition(o);
   if (json) {
     printJson({{"fps", r.fps},
                {"reference_fps", r.reference_fps},
+               {"fps_samples", r.fps_samples},
+               {"reference_fps_samples", r.reference_fps_samples},
+               {"rounds", o.rounds},
                {"ratio", r.ratio},
                {"requested_fps", r.requested_fps},
                {"frames", r.frames},
@@ -121,11 +125,19 @@ int runBenchAcquisition(Args& args) {
   }
   std::printf("camera %s, %dx%d, %.0f frames/s asked\n", o.device.c_str(), r.width, r.height,
               r.requested_fps);
-  std::printf("  Stria acquisition + stripe extraction: %8.1f frames/s (%d frames, %llu dropped)\n",
-              r.fps, r.frames, static_cast<unsigned long long>(r.dropped));
+  auto samples = [](const std::vector<double>& v) {
+    std::string t;
+    for (double x : v) t += (t.empty() ? "" : ", ") + std::to_string(static_cast<int>(x + 0.5));
+    return t;
+  };
+  std::printf("  Stria acquisition + stripe extraction: %8.1f frames/s median of [%s] (%d frames, "
+              "%llu dropped)\n",
+              r.fps, samples(r.fps_samples).c_str(), r.frames,
+              static_cast<unsigned long long>(r.dropped));
   if (!r.reference_command.empty())
-    std::printf("  %-38s %8.1f frames/s  -> ratio %.2f\n", r.reference_command.c_str(),
-                r.reference_fps, r.ratio);
+    std::printf("  %s\n  %38s %8.1f frames/s median of [%s]  -> ratio %.2f\n",
+                r.reference_command.c_str(), "", r.reference_fps,
+                samples(r.reference_fps_samples).c_str(), r.ratio);
   return 0;
 }
 

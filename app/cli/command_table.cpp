@@ -282,12 +282,14 @@ const std::vector<Command>& commands() {
       {"bench acquisition",
        "frames/s from a camera through Stria's acquisition + stripe extraction",
        "usage: stria bench acquisition --device ID [--width W] [--height H] [--frame-rate HZ]\n"
-       "                               [--seconds S] [--no-reference] [--json]\n"
+       "                               [--seconds S] [--rounds N] [--no-reference] [--json]\n"
        "\n"
        "Streams from the Aravis camera ID (free run at HZ, default 100, W x H default 1280x1024)\n"
        "for S seconds (default 5), extracting the stripe of every frame; then runs Aravis's own\n"
-       "arv-camera-test-0.8 on the same camera with the same size and rate for comparison.\n"
-       "  --json   {fps, reference_fps, ratio, requested_fps, frames, dropped,\n"
+       "arv-camera-test-0.8 on the same camera with the same size, rate and packet size for\n"
+       "comparison. The two take turns N times (default 3); medians are reported.\n"
+       "  --json   {fps, reference_fps, ratio, fps_samples, reference_fps_samples, rounds,\n"
+       "           requested_fps, frames, dropped,\n"
        "           stripe_points_per_frame, width, height, reference_command}\n",
        runBenchAcquisition},
       {"virtual-cell", "serve the virtual rig over the real device protocols (camera, galvo, UR)",

@@ -16,6 +16,12 @@ namespace stria::gui {
 DevicesPanel::DevicesPanel(Workbench& workbench, QWidget* parent)
     : QWidget(parent), workbench_(workbench) {
   auto* layout = new QVBoxLayout(this);
+  settings_ = new QPushButton(tr("Settings..."), this);
+  settings_->setObjectName("deviceSettings");
+  settings_->setToolTip(
+      tr("Choose the camera, galvo/laser board and robot: the virtual rig or "
+         "real devices."));
+  layout->addWidget(settings_);
 
   auto* camera = new QGroupBox(tr("Camera"), this);
   auto* cf = new QFormLayout(camera);
@@ -60,9 +66,6 @@ DevicesPanel::DevicesPanel(Workbench& workbench, QWidget* parent)
   robot_state_->setWordWrap(true);
   board_mounted_ = new QCheckBox(tr("Calibration board on the tool (virtual rig)"), robot);
   present_ = new QPushButton(tr("Present board to camera (virtual rig)"), robot);
-  present_->setToolTip(
-      tr("Moves the virtual robot so the board faces the camera, as an engineer "
-         "would jog it before a calibration."));
   park_ = new QPushButton(tr("Park robot out of view (virtual rig)"), robot);
   rf->addRow(robot_state_);
   rf->addRow(board_mounted_);
@@ -84,8 +87,9 @@ DevicesPanel::DevicesPanel(Workbench& workbench, QWidget* parent)
     apply([this] { workbench_.devices().laser->setPower(power_->value() / 100.0); });
   });
   connect(board_mounted_, &QCheckBox::toggled, this, [this](bool on) {
-    if (auto* cell = workbench_.virtualCell()) cell->setBoardMounted(on);
+    if (auto* cell = workbench_.virtualRobotCell()) cell->setBoardMounted(on);
   });
+  connect(settings_, &QPushButton::clicked, this, &DevicesPanel::settingsRequested);
   connect(present_, &QPushButton::clicked, this, &DevicesPanel::presentBoard);
   connect(park_, &QPushButton::clicked, this, &DevicesPanel::parkRobot);
   connect(&workbench, &Workbench::devicesChanged, this, &DevicesPanel::refresh);
@@ -106,12 +110,12 @@ void DevicesPanel::apply(const std::function<void()>& change) {
 void DevicesPanel::refresh() {
   const auto d = workbench_.devices();
   const bool have = workbench_.hasDevices();
-  for (QWidget* w : std::initializer_list<QWidget*>{exposure_, gain_, voltage_, laser_, power_})
-    w->setEnabled(have);
-  const bool virtual_rig = workbench_.virtualCell() != nullptr;
-  board_mounted_->setEnabled(virtual_rig);
-  present_->setEnabled(virtual_rig);
-  park_->setEnabled(virtual_rig);
+  exposure_->setEnabled(d.camera != nullptr);
+  gain_->setEnabled(d.camera != nullptr);
+  voltage_->setEnabled(d.galvo != nullptr);
+  laser_->setEnabled(d.laser != nullptr);
+  power_->setEnabled(d.laser != nullptr);
+  updateOperatorActions();
   if (!have) {
     camera_state_->setText(tr("<b>disconnected</b>"));
     galvo_state_->setText(tr("<b>disconnected</b>"));
@@ -120,28 +124,61 @@ void DevicesPanel::refresh() {
   }
   const QSignalBlocker b1(exposure_), b2(gain_), b3(voltage_), b4(laser_), b5(power_),
       b6(board_mounted_);
-  camera_state_->setText(tr("%1 - connected, %2 x %3, %4-bit")
-                             .arg(QString::fromStdString(d.camera->description()))
-                             .arg(d.camera->size().width)
-                             .arg(d.camera->size().height)
-                             .arg(d.camera->bitDepth()));
-  exposure_->setValue(d.camera->exposureUs());
-  gain_->setValue(d.camera->gainDb());
-  const auto [vmin, vmax] = d.galvo->voltageRange();
-  voltage_->setRange(vmin, vmax);
-  voltage_->setValue(d.galvo->voltage());
-  galvo_state_->setText(tr("%1 - connected, range %2 .. %3 V")
-                            .arg(QString::fromStdString(d.galvo->description()))
-                            .arg(vmin)
-                            .arg(vmax));
-  laser_->setChecked(d.laser->isOn());
-  power_->setValue(d.laser->power() * 100);
-  const auto st = d.robot->status();
-  robot_state_->setText(tr("%1 - %2, %3")
-                            .arg(QString::fromStdString(d.robot->description()))
-                            .arg(st.connected ? tr("connected") : tr("disconnected"))
-                            .arg(QString::fromStdString(st.mode)));
-  if (auto* cell = workbench_.virtualCell()) board_mounted_->setChecked(cell->boardMounted());
+  if (d.camera) {
+    camera_state_->setText(tr("%1 - connected, %2 x %3, %4-bit")
+                               .arg(QString::fromStdString(d.camera->description()))
+                               .arg(d.camera->size().width)
+                               .arg(d.camera->size().height)
+                               .arg(d.camera->bitDepth()));
+    exposure_->setValue(d.camera->exposureUs());
+    gain_->setValue(d.camera->gainDb());
+  }
+  if (d.galvo) {
+    const auto [vmin, vmax] = d.galvo->voltageRange();
+    voltage_->setRange(vmin, vmax);
+    voltage_->setValue(d.galvo->voltage());
+    galvo_state_->setText(tr("%1 - connected, range %2 .. %3 V")
+                              .arg(QString::fromStdString(d.galvo->description()))
+                              .arg(vmin)
+                              .arg(vmax));
+  } else {
+    galvo_state_->setText(tr("<b>none</b> (no galvo/laser board in the device settings)"));
+  }
+  if (d.laser) {
+    laser_->setChecked(d.laser->isOn());
+    power_->setValue(d.laser->power() * 100);
+  }
+  if (d.robot) {
+    const auto st = d.robot->status();
+    robot_state_->setText(tr("%1 - %2, %3")
+                              .arg(QString::fromStdString(d.robot->description()))
+                              .arg(st.connected ? tr("connected") : tr("disconnected"))
+                              .arg(QString::fromStdString(st.mode)));
+  } else {
+    robot_state_->setText(tr("<b>none</b> (no robot in the device settings)"));
+  }
+  if (auto* cell = workbench_.virtualRobotCell()) board_mounted_->setChecked(cell->boardMounted());
+}
+
+// The operator actions move (or dress) the virtual robot: with a real robot they would act on a
+// robot that is not the one in use, so they are disabled and say why.
+void DevicesPanel::updateOperatorActions() {
+  const bool virtual_robot = workbench_.virtualRobotCell() != nullptr;
+  const QString why =
+      !workbench_.hasDevices() ? tr("No devices.")
+      : virtual_robot
+          ? QString()
+          : tr("Needs the virtual robot; the robot in use is real (or none): jog it with the "
+               "Robot dock.");
+  board_mounted_->setEnabled(virtual_robot);
+  board_mounted_->setToolTip(why);
+  present_->setEnabled(virtual_robot);
+  present_->setToolTip(virtual_robot ? tr("Moves the virtual robot so the board faces the "
+                                          "camera, as an engineer would jog it before a "
+                                          "calibration.")
+                                     : why);
+  park_->setEnabled(virtual_robot);
+  park_->setToolTip(why);
 }
 
 void DevicesPanel::setLiveFps(double fps) { fps_->setText(tr("%1 frames/s").arg(number(fps, 1))); }
@@ -164,7 +201,7 @@ void DevicesPanel::moveRobotTo(const Eigen::VectorXd& q, const QString& what) {
 }
 
 void DevicesPanel::presentBoard() {
-  auto* cell = workbench_.virtualCell();
+  auto* cell = workbench_.virtualRobotCell();
   if (!cell) return;
   const auto q = cell->boardPresentationJoints();
   if (!q) {
@@ -176,7 +213,7 @@ void DevicesPanel::presentBoard() {
 }
 
 void DevicesPanel::parkRobot() {
-  auto* cell = workbench_.virtualCell();
+  auto* cell = workbench_.virtualRobotCell();
   if (!cell) return;
   const auto q = cell->parkJoints();
   if (!q) {

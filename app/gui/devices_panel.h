@@ -1,7 +1,8 @@
 #pragma once
 // The devices dock: each device's backend and connection state and its key settings (camera
 // exposure and gain, galvo voltage, laser on/off and power), plus the virtual rig's operator
-// actions (board on the tool, present the board, park the robot).
+// actions (board on the tool, present the board, park the robot), which need the virtual robot
+// and are disabled when the robot is real. "Settings..." asks for the device settings dialog.
 #include <QWidget>
 
 #include "app/gui/workbench.h"
@@ -19,6 +20,9 @@ class DevicesPanel : public QWidget {
   explicit DevicesPanel(Workbench& workbench, QWidget* parent = nullptr);
   void setLiveFps(double fps);
 
+ signals:
+  void settingsRequested();  // the "Settings..." button (the main window opens the dialog)
+
  public slots:
   void refresh();       // re-read every device's state
   void presentBoard();  // virtual rig: hold the board square to the camera
@@ -26,12 +30,13 @@ class DevicesPanel : public QWidget {
 
  private:
   void apply(const std::function<void()>& change);
+  void updateOperatorActions();
   void moveRobotTo(const Eigen::VectorXd& q, const QString& what);
   Workbench& workbench_;
   QLabel *camera_state_, *galvo_state_, *robot_state_, *fps_;
   QDoubleSpinBox *exposure_, *gain_, *voltage_, *power_;
   QCheckBox *laser_, *board_mounted_;
-  QPushButton *present_, *park_;
+  QPushButton *settings_, *present_, *park_;
 };
 
 }  // namespace stria::gui

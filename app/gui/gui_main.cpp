@@ -12,6 +12,7 @@
 #include <QTranslator>
 #include <cstdio>
 
+#include "app/gui/device_settings_dialog.h"
 #include "app/gui/main_window.h"
 #include "app/gui/tour.h"
 #include "app/gui/workbench.h"
@@ -57,8 +58,12 @@ int runGui(const GuiOptions& options) {
 
   Workbench workbench;
   try {
-    workbench.useVirtualRig(options.rig.empty() ? sim::builtinPaperRig()
-                                                : sim::loadRig(options.rig));
+    const sim::Rig rig = options.rig.empty() ? sim::builtinPaperRig() : sim::loadRig(options.rig);
+    // The tour always runs on the virtual rig; otherwise the devices chosen last time.
+    if (options.tour_dir.empty())
+      useRememberedDevices(workbench, rig);
+    else
+      workbench.useVirtualRig(rig);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "stria gui: %s\n", e.what());
     return 1;

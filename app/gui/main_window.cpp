@@ -22,6 +22,7 @@
 #include <limits>
 
 #include "app/gui/calibration_status.h"
+#include "app/gui/device_settings_dialog.h"
 #include "app/gui/devices_panel.h"
 #include "app/gui/live_feed.h"
 #include "app/gui/log_dock.h"
@@ -61,6 +62,8 @@ MainWindow::MainWindow(Workbench& workbench, QWidget* parent)
   });
   connect(&workbench_, &Workbench::calibrationChanged, this, &MainWindow::refreshScene);
   connect(&workbench_, &Workbench::cloudChanged, this, &MainWindow::refreshScene);
+  // The live feed grabs on a worker thread: stop it before the devices are released.
+  connect(&workbench_, &Workbench::devicesAboutToChange, feed_, &LiveFeed::stop);
   connect(&workbench_, &Workbench::devicesChanged, this, &MainWindow::updateLiveFeed);
   connect(&workbench_, &Workbench::projectChanged, this, &MainWindow::updateTitle);
   restoreLayout();
@@ -151,6 +154,7 @@ void MainWindow::buildDocks() {
   };
   devices_panel_ = new DevicesPanel(workbench_, this);
   dock(tr("Devices"), "DevicesDock", devices_panel_, Qt::LeftDockWidgetArea);
+  connect(devices_panel_, &DevicesPanel::settingsRequested, this, &MainWindow::openDeviceSettings);
   target_panel_ = new TargetPanel(workbench_, this);
   dock(tr("Target"), "TargetDock", target_panel_, Qt::RightDockWidgetArea);
   robot_panel_ = new RobotPanel(workbench_, this);
@@ -271,6 +275,8 @@ void MainWindow::buildMenus() {
   connect(add(file, "exportCalibration",
               tr("&Export camera calibration (OpenCV YAML, ROS camera_info)...")),
           &QAction::triggered, this, &MainWindow::exportCalibration);
+  connect(add(file, "deviceSettings", tr("&Device settings...")), &QAction::triggered, this,
+          &MainWindow::openDeviceSettings);
   file->addSeparator();
   connect(add(file, "openCloud", tr("Open c&loud (PLY, PCD)...")), &QAction::triggered, this,
           &MainWindow::openCloud);
@@ -436,6 +442,20 @@ void MainWindow::openScanDialog() {
   show3dView();
   scan_dialog_->show();
   scan_dialog_->raise();
+}
+
+void MainWindow::openDeviceSettings() {
+  // Wizards and scans hold the devices while they are open: changing them under their feet
+  // would leave them with devices that no longer exist.
+  if (wizard_ || (scan_dialog_ && scan_dialog_->isVisible())) {
+    QMessageBox::information(this, tr("Device settings"),
+                             tr("Close the calibration wizard or the scan dialog first: they use "
+                                "the devices."));
+    return;
+  }
+  auto* dialog = new DeviceSettingsDialog(workbench_, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->open();
 }
 
 // ---- Project and files -------------------------------------------------------------------

@@ -53,6 +53,7 @@ class MainWindow : public QMainWindow {
   void openGalvoWizard();
   void openHandEyeWizard();
   void openScanDialog();
+  void openDeviceSettings();  // refused while a wizard or a scan uses the devices
   void showLiveView();
   void show3dView();
   void refreshScene();  // frames, planes, robot, cloud from the workbench's state

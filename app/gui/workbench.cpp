@@ -1,6 +1,11 @@
 #include "app/gui/workbench.h"
 
 namespace stria::gui {
+namespace {
+bool allVirtual(const devices::DeviceConfig& c) {
+  return c.camera == "virtual" && c.galvo == "virtual" && c.robot == "virtual";
+}
+}  // namespace
 
 Workbench::Workbench(QObject* parent) : QObject(parent) {
   qRegisterMetaType<stria::gui::LogLevel>("stria::gui::LogLevel");
@@ -8,28 +13,88 @@ Workbench::Workbench(QObject* parent) : QObject(parent) {
 Workbench::~Workbench() = default;
 
 void Workbench::useVirtualRig(const sim::Rig& rig, const devices::VirtualCellOptions& options) {
+  useDevices(devices::DeviceConfig{}, rig, options);
+}
+
+void Workbench::useDevices(const devices::DeviceConfig& config, const sim::Rig& rig,
+                           const devices::VirtualCellOptions& options) {
+  std::unique_ptr<devices::DeviceSet> next;
+  try {
+    next = std::make_unique<devices::DeviceSet>(config, rig, options);
+  } catch (const std::exception&) {
+    if (!devices_ || !sharesExclusiveDevice(config_, config)) throw;
+    // A device of the new set is open in the current one and takes one client: release the
+    // current set, try again, and reopen it when the new one still fails.
+    const devices::DeviceConfig old_config = config_;
+    const sim::Rig old_rig = *rig_;
+    const devices::VirtualCellOptions old_options = virtual_options_;
+    releaseDevices();
+    try {
+      next = std::make_unique<devices::DeviceSet>(config, rig, options);
+    } catch (const std::exception&) {
+      try {
+        adoptDevices(std::make_unique<devices::DeviceSet>(old_config, old_rig, old_options),
+                     old_rig, old_options);
+      } catch (const std::exception& e) {
+        log(LogLevel::Error, tr("The previous devices did not open again: %1")
+                                 .arg(QString::fromStdString(e.what())));
+        emit devicesChanged();
+      }
+      throw;
+    }
+  }
+  adoptDevices(std::move(next), rig, options);
+}
+
+void Workbench::adoptDevices(std::unique_ptr<devices::DeviceSet> set, const sim::Rig& rig,
+                             const devices::VirtualCellOptions& options) {
+  if (!set) return;
+  releaseDevices();
+  devices_ = std::move(set);
+  config_ = devices_->config();
+  virtual_options_ = options;
   rig_ = rig;
-  cell_ = std::make_unique<devices::VirtualCell>(rig, options);
   if (board_spec_.empty()) board_spec_ = rig.board.spec.toString();
-  log(LogLevel::Info,
-      tr("Devices: virtual rig '%1' (%2)")
-          .arg(QString::fromStdString(rig.name), QString::fromStdString(rig.source)));
+  if (allVirtual(config_))
+    log(LogLevel::Info,
+        tr("Devices: virtual rig '%1' (%2)")
+            .arg(QString::fromStdString(rig.name), QString::fromStdString(rig.source)));
+  else
+    log(LogLevel::Info, tr("Devices: %1").arg(QString::fromStdString(devices_->summary())));
   emit devicesChanged();
+}
+
+void Workbench::releaseDevices() {
+  if (!devices_) return;
+  emit devicesAboutToChange();
+  // Never leave a motion running on a robot nobody can reach any more.
+  if (devices::Robot* robot = devices_->robot()) robot->stop();
+  devices_.reset();
+}
+
+devices::VirtualCell* Workbench::virtualCell() const {
+  return devices_ ? devices_->virtualCell() : nullptr;
+}
+
+devices::VirtualCell* Workbench::virtualRobotCell() const {
+  return config_.robot == "virtual" ? virtualCell() : nullptr;
 }
 
 ops::CaptureDevices Workbench::devices() const {
   ops::CaptureDevices d;
-  if (!cell_) return d;
-  d.camera = &cell_->camera();
-  d.galvo = &cell_->galvo();
-  d.laser = &cell_->laser();
-  d.robot = &cell_->robot();
+  if (!devices_) return d;
+  d.camera = devices_->camera();
+  d.galvo = devices_->galvo();
+  d.laser = devices_->laser();
+  d.robot = devices_->robot();
   return d;
 }
 
 QString Workbench::backendName() const {
-  return cell_ ? tr("virtual rig '%1'").arg(QString::fromStdString(cell_->rigName()))
-               : tr("no devices");
+  if (!devices_) return tr("no devices");
+  if (allVirtual(config_))
+    return tr("virtual rig '%1'").arg(QString::fromStdString(devices_->virtualCell()->rigName()));
+  return QString::fromStdString(devices_->summary());
 }
 
 void Workbench::setSessionDir(const std::filesystem::path& dir) {
@@ -91,6 +156,12 @@ void Workbench::log(LogLevel level, const QString& text) {
     log_history_.erase(log_history_.begin(), log_history_.begin() + 1000);
   log_history_.emplace_back(level, text);
   emit logMessage(level, text);
+}
+
+bool sharesExclusiveDevice(const devices::DeviceConfig& a, const devices::DeviceConfig& b) {
+  const bool real_camera = b.camera != "virtual" && b.camera.rfind("folder:", 0) != 0;
+  const bool real_galvo = b.galvo != "virtual" && b.galvo != "none";
+  return (real_camera && a.camera == b.camera) || (real_galvo && a.galvo == b.galvo);
 }
 
 QString number(double value, int decimals) { return QString::number(value, 'f', decimals); }

@@ -1,15 +1,15 @@
 #pragma once
 // The workbench's state, shared by the main window, docks, wizards and dialogs: the devices
-// (the virtual rig by default), the project (session folder, calibration file, rig), the current
-// cloud and located target, the taught targets, and the log. It holds no method logic: every
-// computation is a core/ops call made by whoever needs it.
+// (a devices::DeviceSet: the virtual rig by default, or real backends), the project (session
+// folder, calibration file, rig), the current cloud and located target, the taught targets, and the
+// log. It holds no method logic: every computation is a core/ops call made by whoever needs it.
 #include <QObject>
 #include <QString>
 #include <filesystem>
 #include <memory>
 #include <optional>
 
-#include "core/devices/virtual_cell.h"
+#include "core/devices/device_set.h"
 #include "core/io/calibration_file.h"
 #include "core/ops/capture.h"
 #include "core/scan/cloud.h"
@@ -33,12 +33,27 @@ class Workbench : public QObject {
   explicit Workbench(QObject* parent = nullptr);
   ~Workbench() override;
 
-  // Devices. The virtual rig is the default backend (issue: real devices come with core/devices).
+  // Devices: each of camera, galvo + laser and robot is the in-process virtual rig or a real
+  // backend (devices::DeviceConfig). useDevices() opens the new set before the old one is
+  // released, so on failure (it throws what DeviceSet throws) the previous devices stay.
+  void useDevices(const devices::DeviceConfig& config, const sim::Rig& rig,
+                  const devices::VirtualCellOptions& options = {});
+  // Takes devices opened elsewhere (the settings dialog opens them on a worker thread).
+  void adoptDevices(std::unique_ptr<devices::DeviceSet> set, const sim::Rig& rig,
+                    const devices::VirtualCellOptions& options = {});
+  // Every device virtual: useDevices() with the default configuration.
   void useVirtualRig(const sim::Rig& rig, const devices::VirtualCellOptions& options = {});
-  devices::VirtualCell* virtualCell() const { return cell_.get(); }
+  // The in-process virtual rig when any device is virtual (nullptr when every device is real).
+  devices::VirtualCell* virtualCell() const;
+  // The virtual rig only when the robot in use is its robot: what the operator actions that
+  // move the virtual robot (present the board, park) need. nullptr with a real robot.
+  devices::VirtualCell* virtualRobotCell() const;
+  // The devices in use; any may be null (galvo "none", robot "none", no devices at all).
   ops::CaptureDevices devices() const;
-  bool hasDevices() const { return cell_ != nullptr; }
+  bool hasDevices() const { return devices_ != nullptr; }
   QString backendName() const;
+  const devices::DeviceConfig& deviceConfig() const { return config_; }
+  const devices::VirtualCellOptions& virtualOptions() const { return virtual_options_; }
   const sim::Rig* rig() const { return rig_ ? &*rig_ : nullptr; }  // nominal robot, board spec
 
   // Project: where captures go and which calibration file the steps read and write.
@@ -70,6 +85,7 @@ class Workbench : public QObject {
   const std::vector<std::pair<LogLevel, QString>>& logHistory() const { return log_history_; }
 
  signals:
+  void devicesAboutToChange();  // the current devices are released next: stop using them
   void devicesChanged();
   void projectChanged();
   void calibrationChanged();
@@ -78,8 +94,11 @@ class Workbench : public QObject {
   void logMessage(stria::gui::LogLevel level, const QString& text);
 
  private:
+  void releaseDevices();  // devicesAboutToChange, stop the robot, close every device
   std::optional<sim::Rig> rig_;
-  std::unique_ptr<devices::VirtualCell> cell_;
+  std::unique_ptr<devices::DeviceSet> devices_;
+  devices::DeviceConfig config_;
+  devices::VirtualCellOptions virtual_options_;
   std::filesystem::path session_, calib_, cloud_file_;
   std::string board_spec_;
   std::optional<RigCalibration> calibration_;
@@ -87,6 +106,11 @@ class Workbench : public QObject {
   std::vector<TaughtTarget> targets_;
   std::vector<std::pair<LogLevel, QString>> log_history_;
 };
+
+// True when `a` and `b` name the same real camera (not an image folder) or the same galvo/laser
+// board: devices that take one client at a time (a GigE camera's control channel, a serial
+// port), so `b` cannot be opened while `a` is open.
+bool sharesExclusiveDevice(const devices::DeviceConfig& a, const devices::DeviceConfig& b);
 
 // "12.345" with `decimals`; shared by every panel so numbers look the same everywhere.
 QString number(double value, int decimals = 3);

@@ -115,6 +115,9 @@ struct AravisCamera::Impl {
   std::atomic<bool> control_lost{false};
   mutable std::mutex mutex;
   bool software_trigger = false;  // the mode in use now
+  // Frame metadata as of the stream start or the last change through this object.
+  std::string stream_format;
+  double stream_exposure_us = 0, stream_gain = 0;
   uint64_t frames = 0;
   Statistics past;  // of the streams closed by reconnects
   // Settings made through this object, re-applied after a reconnect, in order.
@@ -241,6 +244,11 @@ struct AravisCamera::Impl {
 
   void startStream() {
     GError* error = nullptr;
+    if (arv_camera_is_gv_device(camera))
+      arv_gv_device_set_stream_options(ARV_GV_DEVICE(arv_camera_get_device(camera)),
+                                       options.packet_socket
+                                           ? ARV_GV_STREAM_OPTION_NONE
+                                           : ARV_GV_STREAM_OPTION_PACKET_SOCKET_DISABLED);
     stream = arv_camera_create_stream(camera, nullptr, nullptr, &error);
     if (!stream) fail("cannot open the stream", error);
     if (ARV_IS_GV_STREAM(stream))
@@ -249,7 +257,13 @@ struct AravisCamera::Impl {
                                          : ARV_GV_STREAM_PACKET_RESEND_NEVER,
                    "packet-timeout", static_cast<unsigned>(options.packet_timeout_ms * 1000),
                    "frame-retention", static_cast<unsigned>(options.frame_retention_ms * 1000),
-                   nullptr);
+                   // A kernel socket buffer sized to the frame, so a burst of packets is not
+                   // dropped before the stream thread reads it (plain UDP sockets).
+                   "socket-buffer", ARV_GV_STREAM_SOCKET_BUFFER_AUTO, nullptr);
+    const char* format = arv_camera_get_pixel_format_as_string(camera, nullptr);
+    stream_format = format ? format : "";
+    stream_exposure_us = arv_camera_get_exposure_time(camera, nullptr);
+    stream_gain = arv_camera_get_gain(camera, nullptr);
     const unsigned payload = arv_camera_get_payload(camera, &error);
     if (error) fail("cannot read the payload size", error);
     for (int i = 0; i < std::max(2, options.buffers); ++i)
@@ -377,11 +391,10 @@ struct AravisCamera::Impl {
     frame.timestamp_s = steadySeconds() - std::max(0.0, age_s);
     frame.device_timestamp_ns = arv_buffer_get_timestamp(buffer);
     frame.id = ++frames;
-    frame.pixel_format = arv_camera_get_pixel_format_as_string(camera, nullptr)
-                             ? arv_camera_get_pixel_format_as_string(camera, nullptr)
-                             : "";
-    frame.exposure_us = arv_camera_get_exposure_time(camera, nullptr);
-    frame.gain_db = arv_camera_get_gain(camera, nullptr);
+    // Read once per stream, not per frame: each read is a network round trip.
+    frame.pixel_format = stream_format;
+    frame.exposure_us = stream_exposure_us;
+    frame.gain_db = stream_gain;
     return frame;
   }
 };
@@ -450,6 +463,7 @@ void AravisCamera::setExposureUs(double us) {
   arv_camera_set_exposure_time(impl_->camera, us, &error);
   if (error) impl_->fail("cannot set the exposure time", error);
   impl_->exposure_us = us;
+  impl_->stream_exposure_us = arv_camera_get_exposure_time(impl_->camera, nullptr);
 }
 
 double AravisCamera::gainDb() const {
@@ -476,6 +490,7 @@ void AravisCamera::setGainDb(double db) {
   arv_camera_set_gain(impl_->camera, db, &error);
   if (error) impl_->fail("cannot set the gain", error);
   impl_->gain = db;
+  impl_->stream_gain = arv_camera_get_gain(impl_->camera, nullptr);
 }
 
 Frame AravisCamera::grab(int timeout_ms) {
@@ -565,6 +580,9 @@ void AravisCamera::setFeature(const std::string& name, const std::string& value)
   std::lock_guard lock(impl_->mutex);
   impl_->ensureOpen();
   impl_->setFeatureNow(name, value);
+  // Any feature may change what frames report (ExposureTime, Gain, ...).
+  impl_->stream_exposure_us = arv_camera_get_exposure_time(impl_->camera, nullptr);
+  impl_->stream_gain = arv_camera_get_gain(impl_->camera, nullptr);
   impl_->features.emplace_back(name, value);
 }
 

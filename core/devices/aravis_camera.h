@@ -16,6 +16,7 @@ struct AravisOptions {
   int buffers = 16;            // stream buffer pool
   int packet_size = 0;         // GigE packet size in bytes; 0: negotiated (auto)
   bool packet_resend = true;   // GigE: ask the camera to resend lost packets
+  bool packet_socket = true;   // GigE: Aravis's raw packet socket when it may (root / CAP_NET_RAW)
   int packet_timeout_ms = 20;  // GigE: wait for a missing packet before asking again
   int frame_retention_ms = 200;
   TriggerMode trigger = TriggerMode::Software;  // FreeRun when the camera has no software trigger

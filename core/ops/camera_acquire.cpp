@@ -138,10 +138,10 @@ std::string runFor(const std::vector<std::string>& argv, double seconds) {
   return text;
 }
 
-// arv-camera-test prints one "<n> frame/s" line per second: the median of the steady ones.
+// arv-camera-test prints one "<n> frames/s" line per second: the median of the steady ones.
 double referenceFps(const std::string& text) {
   std::vector<double> rates;
-  const std::regex line(R"((\d+(?:\.\d+)?) frame/s)");
+  const std::regex line(R"((\d+(?:\.\d+)?) frames?/s)");
   for (std::sregex_iterator it(text.begin(), text.end(), line), end; it != end; ++it)
     rates.push_back(std::stod((*it)[1]));
   if (rates.size() > 2) rates.erase(rates.begin());  // the first second includes the start
@@ -190,51 +190,93 @@ GrabResult grabToFolder(devices::Camera& camera, int count, const std::filesyste
   return r;
 }
 
+namespace {
+
+struct StriaRun {
+  double fps = 0;
+  int frames = 0;
+  uint64_t dropped = 0;
+  double points_per_frame = 0;
+  int width = 0, height = 0, packet_size = 0;
+};
+
+// Free-run acquisition into the stripe extractor for `o.seconds`.
+StriaRun runStria(const AcquisitionBenchOptions& o) {
+  devices::AravisOptions aravis;
+  aravis.trigger = devices::TriggerMode::FreeRun;
+  // Plain UDP sockets on both sides: arv-camera-test's packet-socket mode receives nothing on
+  // loopback, so the comparison uses the transport that works everywhere.
+  aravis.packet_socket = false;
+  devices::AravisCamera camera(o.device, aravis);
+  camera.setRoi({0, 0, o.width, o.height});
+  camera.setFeature("AcquisitionFrameRate", std::to_string(o.frame_rate_hz));
+  StriaRun r;
+  try {
+    r.packet_size = std::stoi(camera.feature("GevSCPSPacketSize"));
+  } catch (const std::exception&) {
+    r.packet_size = 0;  // USB3 Vision, or a camera without the standard feature
+  }
+  const StripeOptions stripe;
+  double points = 0;
+  camera.grab(2000);  // the stream is up
+  const uint64_t dropped_before = camera.droppedFrames();
+  const auto t0 = Clock::now();
+  while (secondsSince(t0) < o.seconds) {
+    const devices::Frame frame = camera.grab(2000);
+    points += static_cast<double>(extractStripe(frame.image, stripe).points.size());
+    ++r.frames;
+  }
+  r.fps = r.frames / secondsSince(t0);
+  r.dropped = camera.droppedFrames() - dropped_before;
+  r.points_per_frame = r.frames ? points / r.frames : 0;
+  r.width = camera.size().width;
+  r.height = camera.size().height;
+  return r;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
 AcquisitionBenchResult measureAcquisition(const AcquisitionBenchOptions& o) {
   AcquisitionBenchResult r;
   r.requested_fps = o.frame_rate_hz;
-  {
-    devices::AravisOptions aravis;
-    aravis.trigger = devices::TriggerMode::FreeRun;
-    devices::AravisCamera camera(o.device, aravis);
-    camera.setRoi({0, 0, o.width, o.height});
-    camera.setFeature("AcquisitionFrameRate", std::to_string(o.frame_rate_hz));
-    const uint64_t dropped_before = camera.droppedFrames();
-    StripeOptions stripe;
-    double points = 0;
-    camera.grab(2000);  // the stream is up
-    const auto t0 = Clock::now();
-    while (secondsSince(t0) < o.seconds) {
-      const devices::Frame frame = camera.grab(2000);
-      points += static_cast<double>(extractStripe(frame.image, stripe).points.size());
-      ++r.frames;
+  // Stria and the reference take turns, so a load that comes and goes on the machine touches
+  // both alike; the medians are reported.
+  std::vector<double> stria_fps, reference_fps;
+  for (int round = 0; round < std::max(1, o.rounds); ++round) {
+    const StriaRun s = runStria(o);
+    stria_fps.push_back(s.fps);
+    r.frames += s.frames;
+    r.dropped += s.dropped;
+    r.stripe_points_per_frame = s.points_per_frame;
+    r.width = s.width;
+    r.height = s.height;
+    if (o.reference_program.empty()) continue;
+    std::vector<std::string> argv = {o.reference_program, "-n", o.device, "-f",
+                                     std::to_string(o.frame_rate_hz), "-w",
+                                     std::to_string(o.width), "-h", std::to_string(o.height),
+                                     "--no-packet-socket", "-a"};
+    // The same transport as Stria's: its negotiated GigE packet size.
+    if (s.packet_size > 0) {
+      argv.push_back("-i");
+      argv.push_back(std::to_string(s.packet_size));
     }
-    const double elapsed = secondsSince(t0);
-    r.fps = r.frames / elapsed;
-    r.dropped = camera.droppedFrames() - dropped_before;
-    r.stripe_points_per_frame = r.frames ? points / r.frames : 0;
-    r.width = camera.size().width;
-    r.height = camera.size().height;
-  }
-  if (!o.reference_program.empty()) {
-    std::vector<std::string> argv = {o.reference_program,
-                                     "-n",
-                                     o.device,
-                                     "-f",
-                                     std::to_string(o.frame_rate_hz),
-                                     "-w",
-                                     std::to_string(o.width),
-                                     "-h",
-                                     std::to_string(o.height),
-                                     "--no-packet-socket",
-                                     "-a"};
     std::ostringstream cmd;
     for (const auto& a : argv) cmd << (cmd.tellp() > 0 ? " " : "") << a;
     r.reference_command = cmd.str();
     // One more second: arv-camera-test's first line covers its start-up.
-    r.reference_fps = referenceFps(runFor(argv, o.seconds + 1.0));
-    r.ratio = r.reference_fps > 0 ? r.fps / r.reference_fps : 0;
+    reference_fps.push_back(referenceFps(runFor(argv, o.seconds + 1.0)));
   }
+  r.fps = median(stria_fps);
+  r.fps_samples = stria_fps;
+  r.reference_fps = median(reference_fps);
+  r.reference_fps_samples = reference_fps;
+  r.ratio = r.reference_fps > 0 ? r.fps / r.reference_fps : 0;
   return r;
 }
 

@@ -163,7 +163,7 @@ void CameraCapturePage::initializePage() {
   // Resume: what the session already holds is listed and used.
   for (const fs::path& image : cameraViewImages(wizard_.sessionDir()))
     addView(image.stem().string(), image, {});
-  present_->setVisible(wb.virtualCell() != nullptr);
+  present_->setVisible(wb.virtualRobotCell() != nullptr);
   if (!devices.camera)
     showStatus(live_status_, tr("No camera connected: the views on disk can be solved."), false);
   updateCoverage();
@@ -373,7 +373,7 @@ bool CameraCapturePage::confirmMotion() {
 }
 
 void CameraCapturePage::presentBoard() {
-  devices::VirtualCell* cell = wizard_.workbench().virtualCell();
+  devices::VirtualCell* cell = wizard_.workbench().virtualRobotCell();
   if (!cell || runner_->busy() || !confirmMotion()) return;
   const auto q = cell->boardPresentationJoints();
   if (!q) {

@@ -47,11 +47,11 @@ GalvoBoardPresenter::GalvoBoardPresenter(Workbench& workbench, QWidget* dialog_p
   connect(timer_, &QTimer::timeout, this, &GalvoBoardPresenter::poll);
 }
 
-bool GalvoBoardPresenter::available() const { return workbench_.virtualCell() != nullptr; }
+bool GalvoBoardPresenter::available() const { return workbench_.virtualRobotCell() != nullptr; }
 
 void GalvoBoardPresenter::present(int pose_index) {
   if (moving_) return;
-  devices::VirtualCell* cell = workbench_.virtualCell();
+  devices::VirtualCell* cell = workbench_.virtualRobotCell();
   if (!cell) {
     emit moved(false, tr("Presenting the board needs the virtual rig; place the board by hand."));
     return;
@@ -94,12 +94,12 @@ void GalvoBoardPresenter::presentNext() {
 }
 
 void GalvoBoardPresenter::stop() {
-  if (devices::VirtualCell* cell = workbench_.virtualCell()) cell->robot().stop();
+  if (devices::VirtualCell* cell = workbench_.virtualRobotCell()) cell->robot().stop();
   if (moving_) finish(false, tr("Robot stopped."));
 }
 
 void GalvoBoardPresenter::poll() {
-  devices::VirtualCell* cell = workbench_.virtualCell();
+  devices::VirtualCell* cell = workbench_.virtualRobotCell();
   if (!cell) return finish(false, tr("The virtual rig went away."));
   const devices::RobotStatus st = cell->robot().status();
   if (st.moving) return;

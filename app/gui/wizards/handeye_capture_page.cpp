@@ -271,7 +271,7 @@ void HandEyeCapturePage::updateChecks() {
 void HandEyeCapturePage::updateButtons() {
   const bool busy = isBusy();
   const bool has_robot = robot() != nullptr;
-  present_->setEnabled(!busy && workbench_.virtualCell() != nullptr);
+  present_->setEnabled(!busy && workbench_.virtualRobotCell() != nullptr);
   generate_->setEnabled(!busy && has_robot && camera_.has_value());
   run_->setEnabled(!busy && has_robot && runner_.hasPending());
   stop_->setEnabled(runner_.moving() || runner_.running());
@@ -333,7 +333,7 @@ bool HandEyeCapturePage::confirmMotion(const QString& what) {
 
 void HandEyeCapturePage::presentBoard() {
   if (isBusy()) return;
-  devices::VirtualCell* cell = workbench_.virtualCell();
+  devices::VirtualCell* cell = workbench_.virtualRobotCell();
   if (!cell) {
     setStatus(tr("Present board works on the virtual rig only: jog the robot so the camera sees "
                  "the whole board, square on, then generate the plan."),
