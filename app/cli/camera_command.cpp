@@ -130,10 +130,10 @@ int runBenchAcquisition(Args& args) {
     for (double x : v) t += (t.empty() ? "" : ", ") + std::to_string(static_cast<int>(x + 0.5));
     return t;
   };
-  std::printf("  Stria acquisition + stripe extraction: %8.1f frames/s median of [%s] (%d frames, "
-              "%llu dropped)\n",
-              r.fps, samples(r.fps_samples).c_str(), r.frames,
-              static_cast<unsigned long long>(r.dropped));
+  std::printf(
+      "  Stria acquisition + stripe extraction: %8.1f frames/s median of [%s] (%d frames, "
+      "%llu dropped)\n",
+      r.fps, samples(r.fps_samples).c_str(), r.frames, static_cast<unsigned long long>(r.dropped));
   if (!r.reference_command.empty())
     std::printf("  %s\n  %38s %8.1f frames/s median of [%s]  -> ratio %.2f\n",
                 r.reference_command.c_str(), "", r.reference_fps,

@@ -197,9 +197,10 @@ const std::vector<Command>& commands() {
        "  --json            target, vertex_cam_mm, vertex_base_mm, T_cam_target, T_base_target\n"
        "                    (16 numbers), planes [{role, normal, d_mm, rms_mm, inliers}]\n",
        runLocate},
-      {"move", "flange pose that puts the tool on a target (and move the virtual robot)",
+      {"move", "flange pose that puts the tool on a target (and move the robot)",
        "usage: stria move --calib CALIB.yaml (--target FILE | --vertex x,y,z [--frame cam|base])\n"
-       "                  --orientation CONV:a,b,c|target [--robot virtual] [--rig RIG.yaml]\n"
+       "                  --orientation CONV:a,b,c|target [--robot virtual|ur://HOST] [--yes]\n"
+       "                  [--joint-speed DEG_S] [--rig RIG.yaml]\n"
        "                  [--workspace x0,y0,z0,x1,y1,z1] [--dry-run] [--json]\n"
        "\n"
        "T_base_flange = T_base_cam * T_cam_tool * inverse(T_flange_tool) (paper Eq. 12-13),\n"
@@ -211,6 +212,11 @@ const std::vector<Command>& commands() {
        "                    kuka-abc:0,0,180 (degrees; fanuc-wpr, zyz, quat-wxyz, rotvec), or\n"
        "                    'target': the tool's z into the surface along the target's normal\n"
        "  --robot virtual   execute on the virtual robot (default: plan only)\n"
+       "  --robot ur://HOST[:RTDE_PORT[:SECONDARY_PORT]]\n"
+       "                    a Universal Robots controller (or stria virtual-cell): plan from its\n"
+       "                    current joints and, with --yes, move there (joint move)\n"
+       "  --yes             confirm the motion of a real robot (refused without it)\n"
+       "  --joint-speed S   joint speed in deg/s (default 10; capped at the 30 deg/s limit)\n"
        "  --rig FILE        the robot's kinematics (nominal DH table); default the built-in rig\n"
        "  --workspace BOX   refuse flange positions outside this box (base frame, mm)\n"
        "  --dry-run         plan only, even with --robot\n"

@@ -3,6 +3,8 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
+#include "core/devices/device_set.h"
+#include "core/devices/ur_robot.h"
 #include "core/ops/move.h"
 #include "core/sim/robot_sim.h"
 
@@ -34,23 +36,51 @@ int runMove(Args& args) {
     o.workspace.max = Eigen::Vector3d(b[3], b[4], b[5]);
   }
   const auto robot_name = args.value("--robot");
-  if (robot_name && *robot_name != "virtual")
-    throw UsageError("move: --robot must be 'virtual' (real robots come with the devices)");
+  const bool real_robot = robot_name && robot_name->rfind("ur://", 0) == 0;
+  if (robot_name && *robot_name != "virtual" && !real_robot)
+    throw UsageError("move: --robot must be 'virtual' or ur://host[:rtde_port[:secondary_port]]");
   const sim::Rig rig = rigOption(args);
   const bool dry_run = args.flag("--dry-run") || !robot_name;
+  const bool yes = args.flag("--yes");
+  const double joint_speed = args.number("--joint-speed", 10);
   const bool json = args.flag("--json");
   args.finish();
+  if (real_robot && !dry_run && !yes)
+    throw UsageError("move: moving a real robot needs --yes (or plan only with --dry-run)");
+  if (!(joint_speed > 0)) throw UsageError("move: --joint-speed must be > 0 (deg/s)");
   // The controller's own (nominal) kinematics, and where the arm is now.
   o.robot = rig.robot.nominal;
   o.current_joints = rig.robot.home_joints;
+  std::unique_ptr<devices::UrRobot> ur;
+  if (real_robot) {
+    const devices::UrAddress a = devices::parseUrAddress(*robot_name);
+    devices::UrRobotOptions uo;
+    uo.rtde_port = a.rtde_port;
+    uo.secondary_port = a.secondary_port;
+    uo.workspace = o.workspace;
+    ur = std::make_unique<devices::UrRobot>(a.host, rig.robot.nominal, uo);
+    ur->connect();
+    o.current_joints = ur->status().joints;
+  }
   checkUsage(o);
   const RotationConvention conv = parseRotationConvention(rig.robot.convention);
   const ops::MovePlan plan = ops::planMove(o);
-  std::optional<sim::RobotState> moved;
-  if (!dry_run) {
+  std::optional<Pose> moved;  // the flange pose the controller reports after the move
+  if (!dry_run && ur) {
+    // Limits, workspace and connection are checked by the driver before anything is sent.
+    ur->moveJoints(plan.joints, joint_speed);
+    if (!devices::waitUntilStopped(*ur, 600)) {
+      ur->stop();
+      throw std::runtime_error("move: the robot did not stop within 600 s; stop sent");
+    }
+    const devices::RobotStatus st = ur->status();
+    if (!st.error.empty()) throw std::runtime_error("move: the robot reports: " + st.error);
+    moved = st.T_base_flange;
+  } else if (!dry_run) {
     sim::RobotSim robot(rig.robot, 1);
-    moved = robot.moveTo(plan.T_base_flange);
-    if (!moved) throw std::runtime_error("move: the virtual robot refused the pose");
+    const auto state = robot.moveTo(plan.T_base_flange);
+    if (!state) throw std::runtime_error("move: the virtual robot refused the pose");
+    moved = state->T_base_flange_reported;
   }
   std::vector<double> joints_deg;
   for (Eigen::Index i = 0; i < plan.joints.size(); ++i)
@@ -65,7 +95,7 @@ int runMove(Args& args) {
     j["joints_deg"] = joints_deg;
     j["orientation"] = o.orientation.toString();
     j["executed"] = moved.has_value();
-    if (moved) j["reported_T_base_flange"] = rowMajorJson(moved->T_base_flange_reported);
+    if (moved) j["reported_T_base_flange"] = rowMajorJson(*moved);
     printJson(j);
     return 0;
   }
@@ -77,8 +107,8 @@ int runMove(Args& args) {
   for (double q : joints_deg) std::printf(" %9.4f", q);
   std::printf("\n");
   if (moved)
-    std::printf("virtual robot moved; controller reports %s\n",
-                formatPose(moved->T_base_flange_reported, conv).c_str());
+    std::printf("%s moved; controller reports %s\n",
+                ur ? ur->description().c_str() : "virtual robot", formatPose(*moved, conv).c_str());
   else
     std::printf("%s: nothing moved\n", robot_name ? "--dry-run" : "no --robot given");
   return 0;

@@ -109,6 +109,31 @@ TEST(VirtualCellProcess, RealDriversAgreeWithTheInProcessRig) {
           .norm(),
       0.5);
   EXPECT_GT(remote.valid_points, 1000);
+
+  // The CLI drives the same controller: `stria move --robot ur://...` plans from the robot's
+  // current joints and moves there (here back onto the vertex from 50 mm above it).
+  const Eigen::Vector3d above = remote.vertex_base + Eigen::Vector3d(0, 0, 50);
+  const devices::DeviceConfig c = cell.config();
+  char vertex[128];
+  std::snprintf(vertex, sizeof vertex, "%.4f,%.4f,%.4f", above.x(), above.y(), above.z());
+  const CliResult refused =
+      runStria("move --calib " + (tmp / "remote" / "calibration.yaml").string() + " --vertex " +
+               vertex + " --frame base --orientation kuka-abc:0,180,0 --robot " + c.robot);
+  EXPECT_EQ(refused.exit_code, 2) << "a real robot needs --yes";
+  const CliResult moved =
+      runStria("move --calib " + (tmp / "remote" / "calibration.yaml").string() + " --vertex " +
+               vertex + " --frame base --orientation kuka-abc:0,180,0 --robot " + c.robot +
+               " --yes --joint-speed 30 --json");
+  ASSERT_EQ(moved.exit_code, 0) << moved.err;
+  const auto j = nlohmann::json::parse(moved.out);
+  EXPECT_TRUE(j.at("executed").get<bool>());
+  Eigen::Vector3d reported(j["reported_T_base_flange"][3], j["reported_T_base_flange"][7],
+                           j["reported_T_base_flange"][11]);
+  Eigen::Vector3d planned(j["T_base_flange"][3], j["T_base_flange"][7], j["T_base_flange"][11]);
+  EXPECT_LT((reported - planned).norm(), 0.5);
+  EXPECT_NEAR((planned - remote.T_base_flange_planned.translation()).norm(), 50, 0.5);
+  EXPECT_LT((real.robot()->status().T_base_flange.translation() - reported).norm(), 0.01);
+
   EXPECT_EQ(cell.process().stop(), 0) << "the virtual cell stops cleanly on SIGTERM";
 }
 
