@@ -891,9 +891,436 @@ Allow robot motion for this wizard?</source>
     </message>
 </context>
 <context>
+    <name>stria::gui::DeviceSettingsDialog</name>
+    <message>
+        <location filename="../app/gui/device_settings_dialog.cpp" line="+125"/>
+        <source>The remembered devices did not open (%1); using the virtual rig. File &gt; Device settings... chooses others.</source>
+        <translation>记住的设备无法打开（%1）；改用虚拟装置。可在“文件 &gt; 设备设置...”中选择其他设备。</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>virtual rig</source>
+        <translation>虚拟装置</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>in use now (this device takes one client; it answers)</source>
+        <translation>正在使用（该设备只接受一个客户端；它有响应）</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <location line="+121"/>
+        <source>Camera</source>
+        <translation>相机</translation>
+    </message>
+    <message>
+        <location line="-117"/>
+        <source>OK: %1, %2 x %3</source>
+        <translation>正常：%1，%2 x %3</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+201"/>
+        <source>Galvo + laser</source>
+        <translation>振镜 + 激光器</translation>
+    </message>
+    <message>
+        <location line="-197"/>
+        <source>OK: %1, range %2 .. %3 V</source>
+        <translation>正常：%1，范围 %2 .. %3 V</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+261"/>
+        <source>Robot</source>
+        <translation>机器人</translation>
+    </message>
+    <message>
+        <location line="-257"/>
+        <source>OK: %1, %2</source>
+        <translation>正常：%1，%2</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Device settings</source>
+        <translation>设备设置</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Opens the devices and uses them (the previous ones stay when they do not open); remembered for the next start.</source>
+        <translation>打开并使用这些设备（无法打开时保留之前的设备）；下次启动时沿用。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Test connection</source>
+        <translation>测试连接</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Opens each device, reports what answered, and closes it again.</source>
+        <translation>逐个打开设备，报告其响应，然后再关闭。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reset to virtual rig</source>
+        <translation>恢复为虚拟装置</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <location line="+534"/>
+        <source>In use: %1</source>
+        <translation>正在使用：%1</translation>
+    </message>
+    <message>
+        <location line="-487"/>
+        <location line="+87"/>
+        <location line="+70"/>
+        <source>Virtual rig</source>
+        <translation>虚拟装置</translation>
+    </message>
+    <message>
+        <location line="-156"/>
+        <source>Aravis (GigE Vision, USB3 Vision)</source>
+        <translation>Aravis（GigE Vision、USB3 Vision）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>V4L2</source>
+        <translation>V4L2</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+68"/>
+        <source>Image folder</source>
+        <translation>图像文件夹</translation>
+    </message>
+    <message>
+        <location line="-67"/>
+        <source>Find cameras</source>
+        <translation>查找相机</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Backend</source>
+        <translation>后端</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The virtual rig&apos;s camera renders the scene in process.</source>
+        <translation>虚拟装置的相机在进程内渲染场景。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>device id, IP address or serial number</source>
+        <translation>设备 ID、IP 地址或序列号</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Software trigger</source>
+        <translation>软件触发</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Free run</source>
+        <translation>自由运行</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>auto</source>
+        <translation>自动</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> bytes</source>
+        <translation> 字节</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>GigE packet size; 0 = negotiated with the camera (auto).</source>
+        <translation>GigE 数据包大小；0 = 与相机协商（自动）。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ask the camera to resend lost packets</source>
+        <translation>请求相机重发丢失的数据包</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+12"/>
+        <source>Found</source>
+        <translation>已找到</translation>
+    </message>
+    <message>
+        <location line="-11"/>
+        <source>Camera id</source>
+        <translation>相机 ID</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Trigger</source>
+        <translation>触发</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Packet size</source>
+        <translation>数据包大小</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Buffers</source>
+        <translation>缓冲区</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <location line="+64"/>
+        <source>Device</source>
+        <translation>设备</translation>
+    </message>
+    <message>
+        <location line="-55"/>
+        <source>folder of images (played back in name order)</source>
+        <translation>图像文件夹（按文件名顺序回放）</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Browse...</source>
+        <translation>浏览...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Folder</source>
+        <translation>文件夹</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <location line="+70"/>
+        <source>None</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location line="-69"/>
+        <source>TCP</source>
+        <translation>TCP</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Serial</source>
+        <translation>串口</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+69"/>
+        <source>Connection</source>
+        <translation>连接方式</translation>
+    </message>
+    <message>
+        <location line="-60"/>
+        <location line="+72"/>
+        <source>Host</source>
+        <translation>主机</translation>
+    </message>
+    <message>
+        <location line="-71"/>
+        <source>Port</source>
+        <translation>端口</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Baud</source>
+        <translation>波特率</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+7"/>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>Per attempt: the request written and its reply read.</source>
+        <translation>每次尝试：写入请求并读取其应答的时间。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Wait after the board acknowledges a voltage, before it counts as set.</source>
+        <translation>控制板确认电压后、视为设置完成前的等待时间。</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source> V</source>
+        <translation> V</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Stria&apos;s limits; the range used is their overlap with the board&apos;s own range.</source>
+        <translation>Stria 的限值；实际使用的范围是它与控制板自身范围的交集。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Timeout</source>
+        <translation>超时</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Retries</source>
+        <translation>重试次数</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Settle time</source>
+        <translation>稳定时间</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Voltage range</source>
+        <translation>电压范围</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Universal Robots</source>
+        <translation>Universal Robots（优傲）</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>controller IP address or host name</source>
+        <translation>控制器 IP 地址或主机名</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>RTDE port</source>
+        <translation>RTDE 端口</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Secondary port</source>
+        <translation>辅助接口端口</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source> mm/s</source>
+        <translation> mm/s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> deg/s</source>
+        <translation> °/s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reduced speed, at most %1 mm/s and %2 deg/s; Stria is not a safety controller: the robot&apos;s own safety system must stop it.</source>
+        <translation>降速运行，最高 %1 mm/s 和 %2 °/s；Stria 不是安全控制器：必须由机器人自身的安全系统使其停止。</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Max linear speed</source>
+        <translation>最大线速度</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max joint speed</source>
+        <translation>最大关节速度</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Limit the workspace (box in the base frame)</source>
+        <translation>限制工作空间（基坐标系中的长方体）</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>min</source>
+        <translation>最小</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>max</source>
+        <translation>最大</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>The virtual rig&apos;s galvo and laser.</source>
+        <translation>虚拟装置的振镜和激光器。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No galvo/laser board: no scans, no galvo calibration.</source>
+        <translation>没有振镜/激光控制板：无法扫描，也无法进行振镜标定。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The virtual rig&apos;s robot.</source>
+        <translation>虚拟装置的机器人。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No robot: the camera and the galvo work on their own.</source>
+        <translation>没有机器人：相机和振镜单独工作。</translation>
+    </message>
+    <message>
+        <location line="+166"/>
+        <source>Looking for cameras...</source>
+        <translation>正在查找相机...</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>, serial %1</source>
+        <translation>，序列号 %1</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1 camera(s) found</source>
+        <translation>找到 %1 台相机</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Camera search failed: %1</source>
+        <translation>查找相机失败：%1</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Testing the connections...</source>
+        <translation>正在测试连接...</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Device test: %1</source>
+        <translation>设备测试：%1</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Device settings not applied: %1</source>
+        <translation>设备设置未应用：%1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Not applied (the previous devices stay in use): %1</source>
+        <translation>未应用（继续使用之前的设备）：%1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+14"/>
+        <source>Opening the devices...</source>
+        <translation>正在打开设备...</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Device settings saved: %1</source>
+        <translation>设备设置已保存：%1</translation>
+    </message>
+</context>
+<context>
     <name>stria::gui::DevicesPanel</name>
     <message>
-        <location filename="../app/gui/devices_panel.cpp" line="+20"/>
+        <location filename="../app/gui/devices_panel.cpp" line="+26"/>
         <source>Camera</source>
         <translation>相机</translation>
     </message>
@@ -963,17 +1390,27 @@ Allow robot motion for this wizard?</source>
         <translation>向相机展示标定板（虚拟装置）</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+108"/>
         <source>Moves the virtual robot so the board faces the camera, as an engineer would jog it before a calibration.</source>
         <translation>移动虚拟机器人使标定板正对相机，就像工程师在标定前点动机器人那样。</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-107"/>
         <source>Park robot out of view (virtual rig)</source>
         <translation>将机器人停放到视野外（虚拟装置）</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="-50"/>
+        <source>Settings...</source>
+        <translation>设置...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Choose the camera, galvo/laser board and robot: the virtual rig or real devices.</source>
+        <translation>选择相机、振镜/激光控制板和机器人：虚拟装置或真实设备。</translation>
+    </message>
+    <message>
+        <location line="+83"/>
         <source>Device setting refused</source>
         <translation>设备设置被拒绝</translation>
     </message>
@@ -985,17 +1422,22 @@ Allow robot motion for this wizard?</source>
         <translation>&lt;b&gt;未连接&lt;/b&gt;</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>%1 - connected, %2 x %3, %4-bit</source>
         <translation>%1 - 已连接，%2 x %3，%4 位</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>%1 - connected, range %2 .. %3 V</source>
         <translation>%1 - 已连接，范围 %2 .. %3 V</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+5"/>
+        <source>&lt;b&gt;none&lt;/b&gt; (no galvo/laser board in the device settings)</source>
+        <translation>&lt;b&gt;无&lt;/b&gt;（设备设置中没有振镜/激光控制板）</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>%1 - %2, %3</source>
         <translation>%1 - %2，%3</translation>
     </message>
@@ -1010,7 +1452,22 @@ Allow robot motion for this wizard?</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+3"/>
+        <source>&lt;b&gt;none&lt;/b&gt; (no robot in the device settings)</source>
+        <translation>&lt;b&gt;无&lt;/b&gt;（设备设置中没有机器人）</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>No devices.</source>
+        <translation>没有设备。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Needs the virtual robot; the robot in use is real (or none): jog it with the Robot dock.</source>
+        <translation>需要虚拟机器人；当前使用的是真实机器人（或没有机器人）：请用“机器人”停靠窗口点动它。</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>%1 frames/s</source>
         <translation>%1 帧/秒</translation>
     </message>
@@ -3330,12 +3787,12 @@ Move the robot?</source>
 <context>
     <name>stria::gui::MainWindow</name>
     <message>
-        <location filename="../app/gui/main_window.cpp" line="+60"/>
+        <location filename="../app/gui/main_window.cpp" line="+61"/>
         <source>Live view stopped: %1</source>
         <translation>实时画面已停止：%1</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+31"/>
         <source>Saturation</source>
         <translation>饱和</translation>
     </message>
@@ -3416,7 +3873,7 @@ Move the robot?</source>
         <translation>设备</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Target</source>
         <translation>目标</translation>
     </message>
@@ -3499,6 +3956,11 @@ Move the robot?</source>
         <location line="+3"/>
         <source>&amp;Export camera calibration (OpenCV YAML, ROS camera_info)...</source>
         <translation>导出相机标定(&amp;E) (OpenCV YAML, ROS camera_info)...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Device settings...</source>
+        <translation>设备设置(&amp;D)...</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -3646,7 +4108,17 @@ Move the robot?</source>
         <translation>未保存的项目</translation>
     </message>
     <message>
-        <location line="+69"/>
+        <location line="+61"/>
+        <source>Device settings</source>
+        <translation>设备设置</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Close the calibration wizard or the scan dialog first: they use the devices.</source>
+        <translation>请先关闭标定向导或扫描对话框：它们正在使用设备。</translation>
+    </message>
+    <message>
+        <location line="+21"/>
         <location line="+24"/>
         <source>Open project</source>
         <translation>打开项目</translation>
@@ -4685,22 +5157,32 @@ In base: %1, %2, %3 mm</source>
 <context>
     <name>stria::gui::Workbench</name>
     <message>
-        <location filename="../app/gui/workbench.cpp" line="+15"/>
+        <location filename="../app/gui/workbench.cpp" line="+60"/>
         <source>Devices: virtual rig &apos;%1&apos; (%2)</source>
         <translation>设备：虚拟装置“%1”（%2）</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+36"/>
         <source>virtual rig &apos;%1&apos;</source>
         <translation>虚拟装置“%1”</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-2"/>
         <source>no devices</source>
         <translation>无设备</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="-55"/>
+        <source>The previous devices did not open again: %1</source>
+        <translation>之前的设备无法重新打开：%1</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Devices: %1</source>
+        <translation>设备：%1</translation>
+    </message>
+    <message>
+        <location line="+39"/>
         <source>Session folder: %1</source>
         <translation>会话文件夹：%1</translation>
     </message>
