@@ -1,10 +1,14 @@
 // `stria virtual-cell`: the virtual rig served over the real device protocols until SIGINT /
 // SIGTERM (or "quit" on stdin). Operator actions arrive on stdin, one per line: "board on" and
 // "board off" mount and remove the calibration board on the tool.
+#include <poll.h>
 #include <signal.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
-#include <iostream>
+#include <optional>
+#include <string>
 #include <thread>
 
 #include "app/cli/commands.h"
@@ -14,11 +18,28 @@
 namespace stria::cli {
 namespace {
 
-// Reads operator commands until EOF (EOF itself changes nothing: the cell may run detached).
-void operatorLoop(devices::VirtualCellService& service) {
-  devices::VirtualCell& cell = service.cell();
+// The next line of stdin, or nullopt at EOF or when `stop` is set (polled every 100 ms, so the
+// thread can be joined before the service it drives is destroyed).
+std::optional<std::string> readLine(const std::atomic<bool>& stop) {
   std::string line;
-  while (std::getline(std::cin, line)) {
+  while (!stop) {
+    pollfd p{0, POLLIN, 0};
+    if (poll(&p, 1, 100) <= 0) continue;
+    char c;
+    if (read(0, &c, 1) != 1) return std::nullopt;
+    if (c == '\n') return line;
+    if (c == '\r') continue;
+    line += c;
+  }
+  return std::nullopt;
+}
+
+// Reads operator commands until EOF or stop (EOF itself changes nothing: the cell may run
+// detached from a terminal).
+void operatorLoop(devices::VirtualCellService& service, const std::atomic<bool>& stop) {
+  devices::VirtualCell& cell = service.cell();
+  while (const auto next = readLine(stop)) {
+    const std::string& line = *next;
     if (line == "board on" || line == "board off") {
       cell.setBoardMounted(line == "board on");
       std::printf("board %s\n", cell.boardMounted() ? "mounted" : "removed");
@@ -86,9 +107,12 @@ int runVirtualCell(Args& args) {
     std::printf("stdin: 'board on' / 'board off' / 'status' / 'quit'; Ctrl-C stops\n");
   }
   std::fflush(stdout);
-  std::thread(operatorLoop, std::ref(service)).detach();
+  std::atomic<bool> stop{false};
+  std::thread operator_thread(operatorLoop, std::ref(service), std::cref(stop));
   int signal = 0;
   sigwait(&stop_signals, &signal);
+  stop = true;
+  operator_thread.join();
   std::printf("virtual cell stopping (%s)\n", signal == SIGINT ? "SIGINT" : "SIGTERM");
   std::fflush(stdout);
   return 0;
