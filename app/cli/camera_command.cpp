@@ -1,5 +1,6 @@
 // `stria camera list`, `stria camera grab` and `stria bench acquisition`: real cameras from the
 // command line, through the same backends and core/ops operations as the workbench.
+#include <cmath>
 #include <cstdio>
 
 #include "app/cli/commands.h"
@@ -55,8 +56,8 @@ int runCameraGrab(Args& args) {
   const std::string device = args.required("--device");
   const long long count = args.integer("--count", 10);
   const std::string out = args.required("--out");
-  const auto exposure = args.value("--exposure-us");
-  const auto gain = args.value("--gain-db");
+  const double exposure = args.number("--exposure-us", std::nan(""));
+  const double gain = args.number("--gain-db", std::nan(""));
   const auto format = args.value("--pixel-format");
   devices::CameraOpenOptions open;
   open.aravis.trigger = triggerOption(args, devices::TriggerMode::FreeRun);
@@ -64,14 +65,10 @@ int runCameraGrab(Args& args) {
   open.aravis.packet_size = static_cast<int>(args.integer("--packet-size", 0));
   const bool json = args.flag("--json");
   args.finish();
-  if (count < 1) throw UsageError("camera grab: --count must be >= 1");
+  if (count < 1 || count > 10'000'000) throw UsageError("camera grab: --count must be 1..10000000");
   auto camera = devices::openCamera(device, open);
-  try {
-    if (exposure) camera->setExposureUs(std::stod(*exposure));
-    if (gain) camera->setGainDb(std::stod(*gain));
-  } catch (const std::invalid_argument&) {
-    throw UsageError("camera grab: --exposure-us and --gain-db take numbers");
-  }
+  if (!std::isnan(exposure)) camera->setExposureUs(exposure);
+  if (!std::isnan(gain)) camera->setGainDb(gain);
   const ops::GrabResult r =
       ops::grabToFolder(*camera, static_cast<int>(count), out, terminalProgress(json));
   if (json) {

@@ -1,3 +1,6 @@
+#include <signal.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -52,6 +55,13 @@ int runMove(Args& args) {
   o.robot = rig.robot.nominal;
   o.current_joints = rig.robot.home_joints;
   std::unique_ptr<devices::UrRobot> ur;
+  // Ctrl-C / SIGTERM while a real robot moves must send a stop, not just end the process: the
+  // signals are blocked in every thread (before the driver starts its threads) and waited for.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  if (real_robot) pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
   if (real_robot) {
     const devices::UrAddress a = devices::parseUrAddress(*robot_name);
     devices::UrRobotOptions uo;
@@ -69,12 +79,29 @@ int runMove(Args& args) {
   if (!dry_run && ur) {
     // Limits, workspace and connection are checked by the driver before anything is sent.
     ur->moveJoints(plan.joints, joint_speed);
-    if (!devices::waitUntilStopped(*ur, 600)) {
-      ur->stop();
-      throw std::runtime_error("move: the robot did not stop within 600 s; stop sent");
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(600);
+    const timespec poll_interval{0, 20'000'000};
+    while (ur->status().moving) {
+      if (sigtimedwait(&stop_signals, nullptr, &poll_interval) > 0) {
+        ur->stop();
+        throw std::runtime_error("move: interrupted; stop sent to " + ur->description());
+      }
+      if (std::chrono::steady_clock::now() > deadline) {
+        ur->stop();
+        throw std::runtime_error("move: the robot did not stop within 600 s; stop sent");
+      }
     }
     const devices::RobotStatus st = ur->status();
     if (!st.error.empty()) throw std::runtime_error("move: the robot reports: " + st.error);
+    // Standing still is not arriving (a move the controller never started, a protective stop).
+    const double off_deg = (st.joints - plan.joints).cwiseAbs().maxCoeff() * 180 / M_PI;
+    if (off_deg > 0.1) {
+      char m[160];
+      std::snprintf(m, sizeof m,
+                    "move: the robot stopped %.3f deg (largest joint) short of the target; mode %s",
+                    off_deg, st.mode.c_str());
+      throw std::runtime_error(m);
+    }
     moved = st.T_base_flange;
   } else if (!dry_run) {
     sim::RobotSim robot(rig.robot, 1);

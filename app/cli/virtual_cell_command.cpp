@@ -62,17 +62,22 @@ int runVirtualCell(Args& args) {
   sim::Rig rig = rigOption(args);
   devices::VirtualCellServiceOptions o;
   if (auto i = args.value("--interface")) o.interface = *i;
-  o.galvo_port = static_cast<int>(args.integer("--galvo-port", o.galvo_port));
-  o.rtde_port = static_cast<int>(args.integer("--rtde-port", o.rtde_port));
-  o.secondary_port = static_cast<int>(args.integer("--secondary-port", o.secondary_port));
+  auto port = [&](const char* flag, int fallback) {
+    const long long p = args.integer(flag, fallback);
+    if (p < 0 || p > 65535)
+      throw UsageError(std::string("virtual-cell: ") + flag +
+                       " must be 0..65535 (0: any free port)");
+    return static_cast<int>(p);
+  };
+  o.galvo_port = port("--galvo-port", o.galvo_port);
+  o.rtde_port = port("--rtde-port", o.rtde_port);
+  o.secondary_port = port("--secondary-port", o.secondary_port);
   if (auto s = args.value("--camera-serial")) o.camera_serial = *s;
   o.cell.seed = static_cast<uint64_t>(args.integer("--seed", 1));
   o.cell.noise = !args.flag("--no-noise");
   const bool board_off = args.flag("--board-off");
   const bool json = args.flag("--json");
   args.finish();
-  for (int port : {o.galvo_port, o.rtde_port, o.secondary_port})
-    if (port < 0 || port > 65535) throw UsageError("virtual-cell: ports must be 0..65535");
 
   // Block the stop signals before any server thread starts (threads inherit the mask), so
   // sigwait below is the only place they arrive.

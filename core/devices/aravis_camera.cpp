@@ -24,6 +24,13 @@ std::string takeError(GError*& error) {
   return m;
 }
 
+// Aravis keeps one process-wide device list, not locked against concurrent updates: every
+// update and lookup (discovery, resolving, opening) goes through this mutex.
+std::mutex& deviceListMutex() {
+  static std::mutex m;
+  return m;
+}
+
 bool isIpAddress(const std::string& s) {
   int a, b, c, d;
   char tail;
@@ -44,6 +51,7 @@ std::string seenCameras() {
 // The id Aravis opens for `device`: a listed id, or the id of the camera with that serial or
 // address; an IP address is opened directly (no discovery needed, e.g. across routers).
 std::optional<std::string> resolveDevice(const std::string& device) {
+  // The caller holds deviceListMutex().
   arv_update_device_list();
   const unsigned n = arv_get_n_devices();
   for (unsigned i = 0; i < n; ++i) {
@@ -88,6 +96,7 @@ void onControlLost(ArvDevice*, gpointer flag) {
 }  // namespace
 
 std::vector<CameraInfo> listAravisCameras() {
+  std::lock_guard list_lock(deviceListMutex());
   arv_update_device_list();
   std::vector<CameraInfo> out;
   const unsigned n = arv_get_n_devices();
@@ -131,14 +140,17 @@ struct AravisCamera::Impl {
   }
 
   void open() {
-    const auto resolved = resolveDevice(device);
-    if (!resolved)
-      throw DeviceError("camera '" + device + "': not found; " + seenCameras() +
-                        " (open by device id, IP address or serial number)");
-    id = *resolved;
-    GError* error = nullptr;
-    camera = arv_camera_new(id.c_str(), &error);
-    if (!camera) throw DeviceError("camera '" + device + "': cannot open: " + takeError(error));
+    {
+      std::lock_guard list_lock(deviceListMutex());
+      const auto resolved = resolveDevice(device);
+      if (!resolved)
+        throw DeviceError("camera '" + device + "': not found; " + seenCameras() +
+                          " (open by device id, IP address or serial number)");
+      id = *resolved;
+      GError* error = nullptr;
+      camera = arv_camera_new(id.c_str(), &error);
+      if (!camera) throw DeviceError("camera '" + device + "': cannot open: " + takeError(error));
+    }
     control_lost = false;
     g_signal_connect(arv_camera_get_device(camera), "control-lost", G_CALLBACK(onControlLost),
                      &control_lost);
@@ -291,10 +303,16 @@ struct AravisCamera::Impl {
   }
 
   // A setting that changes the payload (format, region) needs the stream rebuilt.
+  // If the change is refused the stream is restarted as it was, so the camera keeps working.
   template <class Change>
   void withStreamStopped(Change change) {
     stopStream();
-    change();
+    try {
+      change();
+    } catch (...) {
+      startStream();
+      throw;
+    }
     startStream();
   }
 
@@ -333,7 +351,9 @@ struct AravisCamera::Impl {
 
   std::optional<Frame> tryGrab(int timeout_ms) {
     GError* error = nullptr;
-    drain();
+    // Software trigger: frames queued before this call are stale, so they go back to the pool.
+    // Free run: they are the stream itself (grab returns them in order, none skipped).
+    if (software_trigger) drain();
     if (software_trigger) {
       arv_camera_software_trigger(camera, &error);
       if (error) {

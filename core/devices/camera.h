@@ -34,7 +34,8 @@ struct CameraInfo {
 };
 
 // How frames are started: software trigger (one exposure per grab, the default for captures)
-// or free run (the camera streams at its frame rate; grab returns the next complete frame).
+// or free run (the camera streams at its frame rate; grab returns the complete frames in stream
+// order, the ones queued since the last grab first, so a fast enough reader loses none).
 enum class TriggerMode { Software, FreeRun };
 
 class Camera {

@@ -44,8 +44,9 @@ UrAddress parseUrAddress(const std::string& url);
 class DeviceSet {
  public:
   // Opens every device of `config`. `rig` gives the virtual rig (when one is used) and the
-  // robot's nominal kinematics for a real robot. Throws DeviceError naming the device that
-  // could not be opened; nothing stays open then.
+  // robot's nominal kinematics for a real robot. Throws (DeviceError, std::runtime_error or
+  // std::invalid_argument) with a message naming the device, port or host that could not be
+  // opened; nothing stays open then.
   DeviceSet(const DeviceConfig& config, const sim::Rig& rig,
             const VirtualCellOptions& virtual_options = {});
   ~DeviceSet();

@@ -325,7 +325,11 @@ void UrRobot::disconnect() {
   }
   secondary_.shutdown();
   if (secondary_reader_.joinable()) secondary_reader_.join();
-  secondary_.close();
+  {
+    // No script line may be in flight on the descriptor while it is closed (numbers are reused).
+    std::lock_guard send_lock(send_mutex_);
+    secondary_.close();
+  }
   rtde_.disconnect();
 }
 
@@ -382,7 +386,9 @@ void UrRobot::handleSecondary(const ur::SecondaryMessage& m) {
   if (rm.kind == ur::kRobotMessageRuntimeException)
     error = "controller: runtime exception at script line " + std::to_string(rm.line) +
             ", column " + std::to_string(rm.column) + ": " + rm.text;
-  else if (rm.kind == ur::kRobotMessageErrorCode && rm.report_level >= 3)  // violation, fault
+  // Levels 3 violation and 4 fault; the developer levels (128+) carry the same low bits.
+  else if (rm.kind == ur::kRobotMessageErrorCode && (rm.report_level & 0x7f) >= 3 &&
+           (rm.report_level & 0x7f) <= 4)
     error = "controller: error C" + std::to_string(rm.code) + "A" + std::to_string(rm.argument) +
             (rm.text.empty() ? "" : ": " + rm.text);
   if (error.empty()) return;

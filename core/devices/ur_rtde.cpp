@@ -561,7 +561,11 @@ void RtdeClient::disconnect() {
   }
   socket_.shutdown();
   if (reader_.joinable()) reader_.join();
-  socket_.close();
+  {
+    // No sender may be writing to the descriptor while it is closed (its number is reused).
+    std::lock_guard send_lock(send_mutex_);
+    socket_.close();
+  }
   replies_cv_.notify_all();
 }
 

@@ -1,5 +1,6 @@
 #include "core/ops/camera_acquire.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -39,9 +40,17 @@ class FrameWriter {
   explicit FrameWriter(std::filesystem::path out) : out_(std::move(out)) {
     thread_ = std::thread([this] { run(); });
   }
-  ~FrameWriter() { finish(); }
+  ~FrameWriter() {
+    try {
+      finish();
+    } catch (...) {  // errors reach the caller through finish(); a throw here would terminate
+    }
+  }
+  // Blocks while kMaxQueued frames wait, so memory stays bounded when the disk is slower than
+  // the camera (the grab loop then slows down instead).
   void push(int index, const devices::Frame& frame) {
-    std::lock_guard lock(mutex_);
+    std::unique_lock lock(mutex_);
+    space_.wait(lock, [&] { return queue_.size() < kMaxQueued || !error_.empty(); });
     queue_.emplace_back(index, frame);
     cv_.notify_one();
   }
@@ -53,6 +62,13 @@ class FrameWriter {
       cv_.notify_one();
     }
     if (thread_.joinable()) thread_.join();
+    if (!written_.empty()) {  // the final, complete index
+      try {
+        writeIndex();
+      } catch (const std::exception& e) {
+        if (error_.empty()) error_ = e.what();
+      }
+    }
     if (!error_.empty()) {
       const std::string e = error_;
       error_.clear();
@@ -69,14 +85,20 @@ class FrameWriter {
       if (queue_.empty()) return;
       auto [index, frame] = std::move(queue_.front());
       queue_.pop_front();
+      const bool last_queued = queue_.empty();
+      space_.notify_one();
       lock.unlock();
       try {
         writeImageAtomic(out_ / frameName(index), frame.image);
         frame.image.release();
         written_.emplace_back(index, std::move(frame));
-        writeIndex();
+        // The index is rewritten whole: every 25 frames and whenever the queue runs dry, so a
+        // long grab does not rewrite it once per frame.
+        if (last_queued || written_.size() % 25 == 0) writeIndex();
       } catch (const std::exception& e) {
+        std::lock_guard error_lock(mutex_);
         if (error_.empty()) error_ = e.what();
+        space_.notify_all();
       }
     }
   }
@@ -98,25 +120,32 @@ class FrameWriter {
   std::filesystem::path out_;
   std::thread thread_;
   std::mutex mutex_;
-  std::condition_variable cv_;
+  static constexpr size_t kMaxQueued = 64;
+  std::condition_variable cv_, space_;
   std::deque<std::pair<int, devices::Frame>> queue_;
   std::vector<std::pair<int, devices::Frame>> written_;
   bool done_ = false;
   std::string error_;
 };
 
-// Runs `argv` for `seconds`, then SIGINT; returns what it printed.
+// Runs `argv` for `seconds`, then SIGINT (SIGKILL if it is still there 5 s later); returns what
+// it printed.
 std::string runFor(const std::vector<std::string>& argv, double seconds) {
+  // Everything the child needs is built before fork(): after it only async-signal-safe calls.
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
   int out[2];
-  if (pipe(out) != 0) throw std::runtime_error("pipe failed");
+  if (pipe2(out, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
   const pid_t pid = fork();
+  if (pid < 0) {
+    close(out[0]);
+    close(out[1]);
+    throw std::runtime_error("cannot start " + argv[0] + ": fork failed");
+  }
   if (pid == 0) {
     dup2(out[1], 1);
     dup2(out[1], 2);
-    close(out[0]);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
     execvp(args[0], args.data());
     _exit(127);
   }
@@ -130,7 +159,15 @@ std::string runFor(const std::vector<std::string>& argv, double seconds) {
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
   kill(pid, SIGINT);
   int status = 0;
-  waitpid(pid, &status, 0);
+  const auto deadline = Clock::now() + std::chrono::seconds(5);
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (Clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   reader.join();
   close(out[0]);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
@@ -257,10 +294,17 @@ AcquisitionBenchResult measureAcquisition(const AcquisitionBenchOptions& o) {
     r.width = s.width;
     r.height = s.height;
     if (o.reference_program.empty()) continue;
-    std::vector<std::string> argv = {o.reference_program, "-n", o.device, "-f",
-                                     std::to_string(o.frame_rate_hz), "-w",
-                                     std::to_string(o.width), "-h", std::to_string(o.height),
-                                     "--no-packet-socket", "-a"};
+    std::vector<std::string> argv = {o.reference_program,
+                                     "-n",
+                                     o.device,
+                                     "-f",
+                                     std::to_string(o.frame_rate_hz),
+                                     "-w",
+                                     std::to_string(o.width),
+                                     "-h",
+                                     std::to_string(o.height),
+                                     "--no-packet-socket",
+                                     "-a"};
     // The same transport as Stria's: its negotiated GigE packet size.
     if (s.packet_size > 0) {
       argv.push_back("-i");

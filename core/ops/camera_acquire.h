@@ -31,15 +31,15 @@ struct AcquisitionBenchOptions {
   std::string device;  // an Aravis device id, IP or serial
   int width = 1280, height = 1024;
   double frame_rate_hz = 100;  // asked of the camera (AcquisitionFrameRate)
-  double seconds = 5;  // per round and side
-  int rounds = 3;      // Stria and the reference take turns this many times
+  double seconds = 5;          // per round and side
+  int rounds = 3;              // Stria and the reference take turns this many times
   std::string reference_program = "arv-camera-test-0.8";  // empty: skip the reference
 };
 struct AcquisitionBenchResult {
   double fps = 0;            // frames/s through Stria's acquisition + stripe extraction (median)
   double reference_fps = 0;  // arv-camera-test on the same camera (median; 0 when skipped)
   std::vector<double> fps_samples, reference_fps_samples;  // one per round
-  double ratio = 0;          // fps / reference_fps
+  double ratio = 0;                                        // fps / reference_fps
   double requested_fps = 0;
   int frames = 0;        // over all rounds
   uint64_t dropped = 0;  // over all rounds

@@ -37,14 +37,18 @@ class VirtualCellProcess {
                  log) {
     if (!process_.waitForOutput("\"pid\"", 30))
       throw std::runtime_error("stria virtual-cell did not start: " + process_.output());
-    const std::string out = process_.output();
-    endpoints_ =
-        nlohmann::json::parse(out.substr(out.find('{'), out.find('}') - out.find('{') + 1));
+    // The endpoints are the line that starts with '{' (GLib may log other lines around it).
+    std::istringstream lines(process_.output());
+    for (std::string line; std::getline(lines, line);)
+      if (!line.empty() && line[0] == '{') endpoints_ = nlohmann::json::parse(line);
   }
   devices::DeviceConfig config() const {
     devices::DeviceConfig c;
     c.camera = endpoints_["camera"];
     c.galvo = endpoints_["galvo"];
+    // The cell renders every camera frame on the same 2 cores as the test: allow the RTDE
+    // stream a longer pause than the 1 s default before the link counts as lost.
+    c.ur.data_timeout_s = 5;
     c.robot = "ur://" + endpoints_["robot_host"].get<std::string>() + ":" +
               std::to_string(endpoints_["rtde_port"].get<int>()) + ":" +
               std::to_string(endpoints_["secondary_port"].get<int>());
@@ -55,7 +59,7 @@ class VirtualCellProcess {
     const std::string done = mounted ? "board mounted" : "board removed";
     const size_t before = countOf(process_.output(), done);
     process_.writeLine(mounted ? "board on" : "board off");
-    for (int i = 0; i < 200 && countOf(process_.output(), done) == before; ++i)
+    for (int i = 0; i < 1000 && countOf(process_.output(), done) == before; ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     if (countOf(process_.output(), done) == before)
       throw std::runtime_error("virtual cell did not answer '" + done + "'");

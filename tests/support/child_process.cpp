@@ -15,19 +15,19 @@ namespace stria::test {
 
 ChildProcess::ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log)
     : log_(log) {
+  std::vector<char*> args;  // built before fork(): the child only calls async-signal-safe code
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
   int in[2];
-  if (pipe(in) != 0) throw std::runtime_error("pipe failed");
-  const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  // Close-on-exec, so a second child never inherits this one's stdin (it would never see EOF).
+  if (pipe2(in, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");
+  const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (out < 0) throw std::runtime_error("cannot write " + log.string());
   pid_ = fork();
   if (pid_ == 0) {
     dup2(in[0], 0);
     dup2(out, 1);
     dup2(out, 2);
-    close(in[1]);
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
     execvp(args[0], args.data());
     _exit(127);
   }
