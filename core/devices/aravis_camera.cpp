@@ -1,5 +1,7 @@
 #include "core/devices/aravis_camera.h"
 
+#include "core/devices/host_clock.h"
+
 #include <arv.h>
 
 #include <atomic>
@@ -12,10 +14,6 @@
 
 namespace stria::devices {
 namespace {
-
-double steadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 // Takes a GError, returns its message and frees it.
 std::string takeError(GError*& error) {
@@ -361,9 +359,9 @@ struct AravisCamera::Impl {
         return std::nullopt;
       }
     }
-    const double deadline = steadySeconds() + timeout_ms / 1000.0;
+    const double deadline = hostSeconds() + timeout_ms / 1000.0;
     while (true) {
-      const double left = deadline - steadySeconds();
+      const double left = deadline - hostSeconds();
       if (left <= 0) return std::nullopt;
       ArvBuffer* buffer = arv_stream_timeout_pop_buffer(stream, static_cast<guint64>(left * 1e6));
       if (!buffer) return std::nullopt;
@@ -408,7 +406,7 @@ struct AravisCamera::Impl {
     const double age_s = (static_cast<double>(g_get_real_time()) * 1e3 -
                           static_cast<double>(arv_buffer_get_system_timestamp(buffer))) /
                          1e9;
-    frame.timestamp_s = steadySeconds() - std::max(0.0, age_s);
+    frame.timestamp_s = hostSeconds() - std::max(0.0, age_s);
     frame.device_timestamp_ns = arv_buffer_get_timestamp(buffer);
     frame.id = ++frames;
     // Read once per stream, not per frame: each read is a network round trip.

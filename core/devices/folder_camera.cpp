@@ -1,5 +1,7 @@
 #include "core/devices/folder_camera.h"
 
+#include "core/devices/host_clock.h"
+
 #include <algorithm>
 #include <chrono>
 #include <opencv2/imgcodecs.hpp>
@@ -73,8 +75,7 @@ Frame FolderCamera::grab(int /*timeout_ms*/) {
                       ", the first image is " + std::to_string(size_.width) + "x" +
                       std::to_string(size_.height));
   frame.bit_depth = bit_depth_;
-  frame.timestamp_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  frame.timestamp_s = hostSeconds();
   frame.id = ++frames_;
   frame.exposure_us = exposure_us_;
   frame.gain_db = gain_db_;

@@ -1,5 +1,7 @@
 #include "core/devices/v4l2_camera.h"
 
+#include "core/devices/host_clock.h"
+
 #include <chrono>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
@@ -7,10 +9,6 @@
 
 namespace stria::devices {
 namespace {
-
-double steadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 bool isIndex(const std::string& s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
@@ -78,14 +76,14 @@ void V4l2Camera::setGainDb(double db) {
 }
 
 Frame V4l2Camera::grab(int timeout_ms) {
-  const double called = steadySeconds();
+  const double called = hostSeconds();
   // Drop what the driver buffered before the call, then take the next frame.
   const int queued = std::max(1, static_cast<int>(capture_->get(cv::CAP_PROP_BUFFERSIZE)));
   for (int i = 0; i < queued; ++i) capture_->grab();
   cv::Mat image;
   if (!capture_->read(image) || image.empty())
     throw DeviceError(description() + ": no frame (device lost?)");
-  if (steadySeconds() - called > timeout_ms / 1000.0)
+  if (hostSeconds() - called > timeout_ms / 1000.0)
     throw DeviceError(description() + ": no frame within " + std::to_string(timeout_ms) + " ms");
   Frame frame;
   if (image.channels() == 3)
@@ -93,7 +91,7 @@ Frame V4l2Camera::grab(int timeout_ms) {
   else
     frame.image = image;
   frame.bit_depth = 8;
-  frame.timestamp_s = steadySeconds();
+  frame.timestamp_s = hostSeconds();
   frame.id = ++frames_;
   frame.pixel_format = "Mono8";
   return frame;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <thread>
 
+#include "core/devices/host_clock.h"
 #include "core/sim/galvo_sim.h"
 #include "core/sim/renderer.h"
 #include "core/sim/robot_sim.h"
@@ -14,13 +15,6 @@
 #include "core/sim/view_plan.h"
 
 namespace stria::devices {
-namespace {
-using Clock = std::chrono::steady_clock;
-double secondsNow() {
-  return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
-}
-}  // namespace
-
 // Everything the four devices share, under one mutex: the camera renders the robot's and the
 // galvo's current state.
 struct VirtualCell::State {
@@ -65,7 +59,7 @@ struct VirtualCell::State {
   // Advances the motion to now; the caller holds the mutex.
   void updateMotion() {
     if (!moving) return;
-    const double t = duration > 0 ? (secondsNow() - t0) / duration : 1.0;
+    const double t = duration > 0 ? (hostSeconds() - t0) / duration : 1.0;
     if (t >= 1.0) {
       robot.arriveAt(q_to);
       moving = false;
@@ -76,7 +70,7 @@ struct VirtualCell::State {
   std::pair<Eigen::VectorXd, Pose> currentTrue() {
     updateMotion();
     if (!moving) return {robot.state().joints, robot.state().T_base_flange_true};
-    const double t = std::clamp((secondsNow() - t0) / duration, 0.0, 1.0);
+    const double t = std::clamp((hostSeconds() - t0) / duration, 0.0, 1.0);
     const double s = t * t * (3 - 2 * t);
     const Eigen::VectorXd q = q_from + s * (q_to - q_from);
     return {q, rig.robot.truth.forward(q)};
@@ -124,7 +118,7 @@ class VirtualCell::VirtualCamera : public Camera {
     // (the rig never changes after construction), so status() and stop() never wait for a frame.
     const auto [q, T_base_flange] = s.currentTrue();
     (void)q;
-    const double taken_s = secondsNow();
+    const double taken_s = hostSeconds();
     const bool board = s.board_mounted;
     std::optional<sim::StaticScene> scene;  // shares the prepared scene when nothing moved
     if (s.cached_scene && s.cached_board == board && s.cached_flange.isApprox(T_base_flange, 1e-12))
@@ -311,7 +305,7 @@ class VirtualCell::VirtualRobot : public Robot {
     s_->duration = std::max(1.5 * dq / joint_speed, 1.01 * peak_mm / linear_speed);
     s_->q_from = q_now;
     s_->q_to = q;
-    s_->t0 = secondsNow();
+    s_->t0 = hostSeconds();
     s_->moving = true;
     s_->robot_mode = "moving";
     s_->robot_error.clear();
