@@ -232,8 +232,8 @@ const std::vector<Command>& commands() {
        "  --direction D   rows: one centre per image row (a vertical stripe); cols; auto\n"
        "  --sigma PX      expected stripe profile sigma (default 2)\n"
        "  --min-peak DN   peak above the local background (default 30)\n"
-       "  --json          {count, direction, rejected_candidates, points: [{u, v, width, peak,\n"
-       "                  quality}]}\n",
+       "  --json          {count, direction, rejected_candidates, border_rejected,\n"
+       "                  points: [{u, v, width, peak, quality}]}\n",
        runExtractStripe},
       {"bench stripe", "measure stripe extraction speed against a reference and the memory limit",
        "usage: stria bench stripe [--width W] [--height H] [--seconds S] [--json]\n"

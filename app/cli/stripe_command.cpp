@@ -48,6 +48,7 @@ int runExtractStripe(Args& args) {
     j["count"] = r.points.size();
     j["direction"] = dir;
     j["rejected_candidates"] = r.rejected_candidates;
+    j["border_rejected"] = r.border_rejected;
     j["points"] = nlohmann::json::array();
     for (const auto& p : r.points)
       j["points"].push_back(
@@ -55,8 +56,10 @@ int runExtractStripe(Args& args) {
     printJson(j);
     return 0;
   }
-  std::printf("%zu stripe centres in %s (scanned along %s; %d other candidates rejected)\n",
-              r.points.size(), file.c_str(), dir, r.rejected_candidates);
+  std::printf(
+      "%zu stripe centres in %s (scanned along %s; %d other candidates rejected, %d centres at "
+      "the image border dropped)\n",
+      r.points.size(), file.c_str(), dir, r.rejected_candidates, r.border_rejected);
   std::printf("%12s %12s %8s %8s %8s\n", "u", "v", "width", "peak", "quality");
   for (const auto& p : r.points)
     std::printf("%12.4f %12.4f %8.3f %8.1f %8.1f\n", p.u, p.v, p.width, p.peak, p.quality);

@@ -22,6 +22,16 @@ constexpr int kMaxRunsPerLine = 32;
 constexpr double kGravityWindowFwhm = 1.5;
 constexpr double kGravityThreshold = 0.05;
 
+// How close (px) a centre may come to the image border, across the stripe, before its
+// measurement window runs off the image and the replicated border pixels bias it (measured on
+// rendered scans: 0.03-0.6 px within 6 px of the border, 0.003 px beyond): the Steger smoothing
+// radius, or the gravity window. Along the stripe the replicated rows continue it; that biases
+// only a tilted stripe, and only in its first two rows (0.04 px), so it is let be.
+double borderMargin(const StripeOptions& o, const Profile& p) {
+  if (o.method == StripeMethod::Steger) return std::ceil(3.0 * o.sigma_px);
+  return std::ceil(kGravityWindowFwhm * p.width()) + 1;
+}
+
 struct Candidate {
   Profile profile;
   double score = 0;
@@ -89,6 +99,12 @@ void scanRows(const cv::Mat& img, const cv::Mat& mask, const cv::Rect& roi, cons
         if (!gravityCentre(row, img.cols, p, kGravityWindowFwhm, kGravityThreshold, u)) continue;
         pt.u = u;
         pt.v = v;
+      }
+      const double margin = borderMargin(o, p);
+      if (pt.u < margin || pt.u > img.cols - 1 - margin) {
+        ++res.border_rejected;  // biased: the line gets no centre (a rival would be a reflection)
+        found = true;
+        break;
       }
       pt.width = p.width();
       pt.peak = p.peak;

@@ -28,10 +28,14 @@
 //     - Gravity: intensity centroid along the scan line of (I - L), L = background + 5% of the
 //       contrast, over the pixels within 1.5 FWHM of the peak that exceed L (v stays on the row).
 //       The 5% level cuts the noisy tails (RMS 0.03 -> 0.02 px on the tests' stripes).
+//  5. border rule: a centre closer to the image border along the scan line than its measurement
+//     window (Steger: ceil(3 sigma) px; gravity: ceil(1.5 FWHM) + 1 px) would be biased by the
+//     replicated border pixels, so it is dropped and counted in border_rejected; its line gets
+//     no centre (a rival candidate would be a reflection).
 // Measurements may read pixels outside the ROI / mask (inside the image); the ROI and mask only
-// restrict where a peak may be found; the smoothing window is border-replicated, so stripes cut by
-// the image border are biased. Pixels are (u, v), origin at the centre of the top-left pixel.
-// Accuracy and speed: see tests/stripe/stripe_accuracy_test.cpp and tests/bench/stripe_bench.cpp.
+// restrict where a peak may be found. Pixels are (u, v), origin at the centre of the top-left
+// pixel. Accuracy and speed: see tests/stripe/stripe_accuracy_test.cpp and
+// tests/bench/stripe_bench.cpp.
 #include <opencv2/core.hpp>
 
 #include <vector>
@@ -70,6 +74,7 @@ struct StripePoint {
 struct StripeResult {
   std::vector<StripePoint> points;  // at most one per scan line, in line order
   int rejected_candidates = 0;      // valid candidates that lost the per-line selection
+  int border_rejected = 0;          // winners dropped because they lie at the image border
   ScanDirection direction_used = ScanDirection::Rows;
 };
 

@@ -219,5 +219,32 @@ TEST(StripeOptions, InvalidInputThrowsNamingTheParameter) {
   expectThrowsNaming(cv::Mat(kSize, CV_8UC3, cv::Scalar(0)), o, "CV_8UC1");
 }
 
+TEST(StripeOptions, CentresAtTheImageBorderAreDroppedAndCounted) {
+  // Steger reads ceil(3 sigma) = 6 px either side: a stripe 3 px from the left border would be
+  // biased by the replicated border column, so its rows get no centre; one 9 px in is measured.
+  const StripeResult near = extractStripe(render({test::lineStripe(3.0, 240, 0, 2.0, 200)}), {});
+  EXPECT_EQ(near.points.size(), 0u);
+  EXPECT_EQ(near.border_rejected, 480);
+  const StripeResult right =
+      extractStripe(render({test::lineStripe(kSize.width - 4.0, 240, 0, 2.0, 200)}), {});
+  EXPECT_EQ(right.points.size(), 0u);
+  EXPECT_EQ(right.border_rejected, 480);
+  const StripeResult in = extractStripe(render({test::lineStripe(9.0, 240, 0, 2.0, 200)}), {});
+  EXPECT_EQ(in.points.size(), 480u);
+  EXPECT_EQ(in.border_rejected, 0);
+  expectAllNear(in, 9.0, 0.05);
+  // Grey-gravity: its window is 1.5 FWHM (FWHM ~4.7 px here) + 1 px.
+  StripeOptions g;
+  g.method = StripeMethod::Gravity;
+  const StripeResult gn = extractStripe(render({test::lineStripe(5.0, 240, 0, 2.0, 200)}), g);
+  EXPECT_EQ(gn.points.size(), 0u);
+  EXPECT_EQ(gn.border_rejected, 480);
+  // Scanning columns, the border is the top and bottom of the image.
+  const StripeResult top = extractStripe(render({test::lineStripe(320, 2.5, 90, 2.0, 200)}), {});
+  EXPECT_EQ(top.direction_used, ScanDirection::Cols);
+  EXPECT_EQ(top.points.size(), 0u);
+  EXPECT_EQ(top.border_rejected, kSize.width);
+}
+
 }  // namespace
 }  // namespace stria
