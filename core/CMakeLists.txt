@@ -24,7 +24,7 @@ stria_module(robot DEPS stria_geometry)
 stria_module(stripe DEPS stria_geometry opencv_core opencv_imgproc)
 stria_module(galvo DEPS stria_camera stria_geometry Ceres::ceres)
 stria_module(io DEPS stria_galvo stria_camera stria_geometry opencv_imgcodecs nlohmann_json::nlohmann_json)
-stria_module(sim DEPS stria_camera stria_robot stria_geometry stria_io opencv_imgcodecs)
+stria_module(sim DEPS stria_camera stria_robot stria_stripe stria_geometry stria_io opencv_imgcodecs)
 # The shipped rig files are compiled into stria_sim so `stria demo` works from anywhere.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/resources/rigs/paper.yaml")
 file(READ "${CMAKE_SOURCE_DIR}/resources/rigs/paper.yaml" STRIA_PAPER_RIG_YAML)

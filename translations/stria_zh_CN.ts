@@ -4600,6 +4600,16 @@ Keep clear of the robot. STOP or Esc stops it.</source>
     </message>
     <message>
         <location line="+1"/>
+        <source>Auto exposure for the surface (starts at the factor)</source>
+        <translation>按表面自动曝光（从该系数开始）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Takes test frames at a few voltages first and scales the exposure until the stripe&apos;s bright end is at 80% of full scale: dark surfaces get a clear stripe, bright ones do not clip. The factor used is stored in scan.yaml.</source>
+        <translation>先在几个电压下拍摄测试帧，并调整曝光，直到光条亮端达到满量程的 80%：暗表面得到清晰的光条，亮表面不会饱和。所用系数保存在 scan.yaml 中。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Take a laser-off background frame first</source>
         <translation>先拍摄一张关闭激光的背景帧</translation>
     </message>
@@ -4639,7 +4649,7 @@ Keep clear of the robot. STOP or Esc stops it.</source>
         <translation>曝光系数</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Cloud frame</source>
         <translation>点云坐标系</translation>
     </message>
@@ -4674,7 +4684,7 @@ Keep clear of the robot. STOP or Esc stops it.</source>
         <translation>扫描：%1</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+28"/>
         <source>Scanning...</source>
         <translation>正在扫描...</translation>
     </message>

@@ -57,6 +57,12 @@ ScanDialog::ScanDialog(Workbench& workbench, QWidget* parent)
   exposure_->setValue(0.5);
   exposure_->setSingleStep(0.1);
   exposure_->setToolTip(tr("Exposure of the laser frames relative to the camera's exposure."));
+  auto_exposure_ = new QCheckBox(tr("Auto exposure for the surface (starts at the factor)"), this);
+  auto_exposure_->setChecked(true);
+  auto_exposure_->setToolTip(
+      tr("Takes test frames at a few voltages first and scales the exposure until the stripe's "
+         "bright end is at 80% of full scale: dark surfaces get a clear stripe, bright ones do "
+         "not clip. The factor used is stored in scan.yaml."));
   laser_off_ = new QCheckBox(tr("Take a laser-off background frame first"), this);
   laser_off_->setChecked(true);
   frame_ = new QComboBox(this);
@@ -68,6 +74,7 @@ ScanDialog::ScanDialog(Workbench& workbench, QWidget* parent)
   form->addRow(tr("To"), to_);
   form->addRow(tr("Steps"), steps_);
   form->addRow(tr("Exposure factor"), exposure_);
+  form->addRow(auto_exposure_);
   form->addRow(laser_off_);
   form->addRow(tr("Cloud frame"), frame_);
   form->addRow(tr("Sweep name"), name_);
@@ -115,6 +122,7 @@ void ScanDialog::startScan() {
   plan.to_volts = to_->value();
   plan.steps = steps_->value();
   plan.exposure_factor = exposure_->value();
+  plan.auto_exposure = auto_exposure_->isChecked();
   plan.laser_off_frame = laser_off_->isChecked();
   const std::string frame = frame_->currentData().toString().toStdString();
   run_ = std::make_shared<Run>();

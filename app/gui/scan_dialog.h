@@ -43,6 +43,7 @@ class ScanDialog : public QDialog {
   Workbench& workbench_;
   QDoubleSpinBox *from_, *to_, *exposure_;
   QSpinBox* steps_;
+  QCheckBox* auto_exposure_;
   QCheckBox* laser_off_;
   QComboBox* frame_;
   QLineEdit* name_;

@@ -8,6 +8,7 @@
 #include "core/io/atomic_write.h"
 #include "core/io/calibration_file.h"
 #include "core/io/laser_capture.h"
+#include "core/stripe/stripe_exposure.h"
 #include "stria/version.h"
 
 namespace stria::ops {
@@ -191,13 +192,36 @@ fs::path captureScanSweep(const CaptureDevices& d, const fs::path& session,
                                 "' already holds a sweep; choose another name");
   fs::create_directories(dir);
   LaserCaptureGuard guard{camera, *d.laser, camera.exposureUs()};
-  camera.setExposureUs(guard.exposure_us * plan.exposure_factor);
+  double factor = plan.exposure_factor;
+  if (plan.auto_exposure) {
+    reportProgress(progress, 0.0, "auto exposure: test frames");
+    StripeExposureOptions eo;
+    eo.full_scale_dn = std::ldexp(1.0, camera.bitDepth()) - 1;
+    d.laser->setOn(true);
+    const StripeExposureResult e = chooseStripeExposure(
+        plan.exposure_factor,
+        [&](double f) {
+          camera.setExposureUs(guard.exposure_us * f);
+          std::vector<cv::Mat> frames;
+          for (double u : exposureTestVoltages(plan.from_volts, plan.to_volts)) {
+            d.galvo->setVoltage(u);
+            frames.push_back(camera.grab().image);
+          }
+          return frames;
+        },
+        eo);
+    factor = e.factor;
+    reportProgress(progress, 0.0,
+                   "scan exposure factor " + std::to_string(factor) +
+                       (e.converged ? std::string() : " (auto exposure: " + e.note + ")"));
+  }
+  camera.setExposureUs(guard.exposure_us * factor);
   LaserCaptureIndex index;
-  index.exposure = plan.exposure_factor;
+  index.exposure = factor;
   if (plan.laser_off_frame) {
     d.laser->setOn(false);
     index.laser_off = "laser_off.png";
-    index.laser_off_exposure = plan.exposure_factor;
+    index.laser_off_exposure = factor;
     const cv::Mat off = camera.grab().image;
     writeImageAtomic(dir / index.laser_off, off);
     if (on_laser_off) on_laser_off(off);

@@ -62,10 +62,14 @@ struct ScanSweepPlan {
   std::string name;  // empty: next free scan_NNN
   double from_volts = -5, to_volts = 5;
   int steps = 400;
-  double exposure_factor = 0.5;  // of the camera's current exposure
-  bool laser_off_frame = true;   // background frame first (subtracted by the scan processing)
+  double exposure_factor = 0.5;  // of the camera's current exposure; with auto_exposure the start
+  // Expose for the surface: test frames at a few voltages, scaled until the stripe's bright end
+  // sits at 80% of full scale (core/stripe/stripe_exposure.h). The factor used is in scan.yaml.
+  bool auto_exposure = true;
+  bool laser_off_frame = true;  // background frame first (subtracted by the scan processing)
 };
-// scan/NAME/frame_NNNN.png + scan.yaml (+ laser_off.png). `on_frame(i, volts, image)` sees every
+// scan/NAME/frame_NNNN.png + scan.yaml (+ laser_off.png), after the auto-exposure test frames
+// (not stored). `on_frame(i, volts, image)` sees every
 // frame as it is taken (live views), `on_laser_off(image)` the background frame. Frames stay on
 // disk when the sweep is cancelled or a device fails; the index then lists exactly those. Returns
 // the sweep folder.

@@ -162,6 +162,7 @@ PositioningReport runPositioningExperiments(const PositioningOptions& o, const P
     // Exposed so the faces the laser grazes still show a clear stripe (the direct faces stay
     // well below saturation).
     plan.exposure = o.scan_exposure;
+    plan.auto_exposure = false;  // the fixed exposure above, tuned for the grazing faces
     plan.laser_off = true;
     sim::CaptureContext ctx{rig, renderer, robot, truth, o.session, o.seed + 1000 + k, o.noise};
     sim::captureScan(ctx, plan, scaledProgress(progress, f0, f0 + 0.8 * (f1 - f0)));

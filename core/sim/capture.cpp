@@ -14,6 +14,7 @@
 #include "core/sim/galvo_sim.h"
 #include "core/sim/scene.h"
 #include "core/sim/view_plan.h"
+#include "core/stripe/stripe_exposure.h"
 
 namespace stria::sim {
 namespace fs = std::filesystem;
@@ -209,15 +210,36 @@ void captureScan(CaptureContext& ctx, const ScanPlan& plan, const Progress& prog
   const StaticScene prepared(ctx.renderer, std::move(scene));
   const fs::path dir = ctx.session / kScanDir / plan.name;
   fs::create_directories(dir);
+  double exposure = plan.exposure;
+  if (plan.auto_exposure) {
+    // As the scanner software would: test frames at a few voltages across the sweep.
+    StripeExposureOptions eo;
+    eo.full_scale_dn = std::ldexp(1.0, rig.camera.bit_depth) - 1;
+    uint64_t test_seed = ctx.seed * 99991 + 888888;
+    const StripeExposureResult e = chooseStripeExposure(
+        plan.exposure,
+        [&](double factor) {
+          std::vector<cv::Mat> frames;
+          for (double u : exposureTestVoltages(plan.from_volts, plan.to_volts))
+            frames.push_back(ctx.renderer.expose(prepared.radiance(galvo.command(u)), test_seed++,
+                                                 ctx.noise, factor));
+          return frames;
+        },
+        eo);
+    exposure = e.factor;
+    reportProgress(progress, 0.0,
+                   "scan exposure " + std::to_string(exposure) +
+                       (e.converged ? std::string() : " (auto exposure: " + e.note + ")"));
+  }
   LaserCaptureIndex index;
-  index.exposure = plan.exposure;
+  index.exposure = exposure;
   if (plan.laser_off) {
     // The background frame first, at the sweep's exposure, as the scan processing expects.
     index.laser_off = "laser_off.png";
-    index.laser_off_exposure = plan.exposure;
+    index.laser_off_exposure = exposure;
     writeImageAtomic(dir / index.laser_off,
                      ctx.renderer.expose(prepared.baseRadiance(), ctx.seed * 99991 + 777777,
-                                         ctx.noise, plan.exposure));
+                                         ctx.noise, exposure));
     writeLaserCaptureIndex(dir / kScanIndexFile, index);
   }
   GroundTruthScan gt;
@@ -231,7 +253,7 @@ void captureScan(CaptureContext& ctx, const ScanPlan& plan, const Progress& prog
     char file[32];
     std::snprintf(file, sizeof file, "frame_%04d.png", i);
     writeImageAtomic(dir / file, ctx.renderer.expose(prepared.radiance(sheet), ctx.seed * 99991 + i,
-                                                     ctx.noise, plan.exposure));
+                                                     ctx.noise, exposure));
     index.voltages.push_back(u);
     index.files.push_back(file);
     gt.voltages.push_back(u);

@@ -51,8 +51,9 @@ struct ScanPlan {
   std::string name = "scan_000";
   double from_volts = -5, to_volts = 5;
   int steps = 400;
-  double exposure = 0.5;
-  bool laser_off = true;  // also take a laser-off background frame (laser_off.png)
+  double exposure = 0.5;      // relative; with auto_exposure the starting point
+  bool auto_exposure = true;  // expose for the surface from test frames (stripe_exposure.h)
+  bool laser_off = true;      // also take a laser-off background frame (laser_off.png)
 };
 // scan/NAME/frame_NNNN.png + scan.yaml: a sweep over the rig's objects (the robot away).
 void captureScan(CaptureContext& ctx, const ScanPlan& plan, const Progress& progress);
