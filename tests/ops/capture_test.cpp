@@ -23,6 +23,7 @@
 #include "core/ops/capture.h"
 #include "core/sim/rig.h"
 #include "core/sim/view_plan.h"
+#include "core/stripe/stripe_exposure.h"
 #include "support/board_stations.h"
 #include "support/expect_throw.h"
 #include "support/test_support.h"
@@ -378,6 +379,7 @@ TEST(Capture, ScanSweepWritesFramesAndIndex) {
   plan.to_volts = 3;
   plan.steps = 6;
   plan.exposure_factor = 0.5;
+  plan.auto_exposure = false;  // a fixed exposure here; ScanSweepAutoExposure tests the other
   std::vector<std::pair<int, double>> seen;
   const auto t0 = Clock::now();
   const fs::path dir =
@@ -425,6 +427,48 @@ TEST(Capture, ScanSweepWritesFramesAndIndex) {
   EXPECT_EQ(filesLike(dir, "frame_", ".png").size(), 6u);
 }
 
+TEST(Capture, ScanSweepAutoExposureExposesForTheSurface) {
+  // The rig's dark table (albedo 0.3) at factor 0.5 shows a stripe far below the 80% target:
+  // the test frames raise the exposure, and the sweep (background included) uses that.
+  test::TempDir tmp("stria-capture");
+  VirtualCell cell(sim::builtinPaperRig(), quiet());
+  ProbeCamera probe(cell);
+  CaptureDevices d = all(cell);
+  d.camera = &probe;
+  const fs::path session = tmp / "session";
+  openCaptureSession(session, d, "chessboard:11x8:25");
+  const double exposure = probe.exposureUs();
+  ScanSweepPlan plan;
+  plan.steps = 4;
+  plan.exposure_factor = 0.5;
+  const fs::path dir = captureScanSweep(d, session, plan);
+  const LaserCaptureIndex index = readLaserCaptureIndex(dir / kScanIndexFile);
+  std::printf("auto exposure: factor %.3f after %zu test frames\n", index.exposure,
+              probe.shots.size() - 5);
+  EXPECT_GT(index.exposure, 0.8);
+  EXPECT_DOUBLE_EQ(index.laser_off_exposure, index.exposure);
+  // Test frames (laser on, 5 per round, at 5 voltages), then the background, then the sweep.
+  ASSERT_GT(probe.shots.size(), 5u + 5u);
+  const size_t tests = probe.shots.size() - 5;
+  EXPECT_EQ(tests % 5, 0u);
+  for (size_t i = 0; i < tests; ++i) EXPECT_TRUE(probe.shots[i].laser_on) << i;
+  EXPECT_DOUBLE_EQ(probe.shots[0].exposure_us, exposure * 0.5);
+  EXPECT_FALSE(probe.shots[tests].laser_on);
+  for (size_t i = tests; i < probe.shots.size(); ++i)
+    EXPECT_NEAR(probe.shots[i].exposure_us, exposure * index.exposure, 1e-6 * exposure) << i;
+  // The chosen exposure brings the stripe up to the target on the sweep's own frames.
+  const cv::Mat off = cv::imread((dir / index.laser_off).string(), cv::IMREAD_UNCHANGED);
+  std::vector<cv::Mat> frames;
+  for (const auto& f : index.files)
+    frames.push_back(cv::imread((dir / f).string(), cv::IMREAD_UNCHANGED));
+  const StripePeakLevel level = measureStripePeak(frames, {});
+  EXPECT_GT(level.peak_dn, 0.8 * 255 * 0.85);
+  EXPECT_FALSE(level.saturated);
+  // Afterwards everything is as before.
+  EXPECT_FALSE(cell.laser().isOn());
+  EXPECT_DOUBLE_EQ(probe.exposureUs(), exposure);
+}
+
 TEST(Capture, ScanSweepCancelledKeepsExactlyTheFramesTaken) {
   test::TempDir tmp("stria-capture");
   VirtualCell cell(sim::builtinPaperRig(), quiet());
@@ -434,6 +478,7 @@ TEST(Capture, ScanSweepCancelledKeepsExactlyTheFramesTaken) {
   ScanSweepPlan plan;
   plan.name = "sweep";
   plan.steps = 10;
+  plan.auto_exposure = false;  // so the k-th progress report is the k-th frame
   const int k = 3;
   int calls = 0;
   EXPECT_THROW(captureScanSweep(all(cell), session, plan, cancelAt(k, &calls)), Cancelled);
