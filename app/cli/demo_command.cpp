@@ -51,6 +51,13 @@ void printHuman(const ops::DemoResult& r, const sim::Rig& rig) {
                 g.calibrated.worst_angle_deg, g.calibrated.worst_offset_mm);
     std::printf("  vs true planes, midway between them:   angle <= %.4f deg, offset <= %.4f mm\n",
                 g.between.worst_angle_deg, g.between.worst_offset_mm);
+    std::printf(
+        "  the same in the calibrated camera's frame (without the turn its principal-point error "
+        "gives every ray):\n"
+        "    at calibrated voltages: angle <= %.4f deg, offset <= %.4f mm; midway: %.4f deg, "
+        "%.4f mm\n",
+        g.calibrated_camera_frame.worst_angle_deg, g.calibrated_camera_frame.worst_offset_mm,
+        g.between_camera_frame.worst_angle_deg, g.between_camera_frame.worst_offset_mm);
   }
   if (r.scan) {
     const auto& s = *r.scan;
@@ -58,7 +65,8 @@ void printHuman(const ops::DemoResult& r, const sim::Rig& rig) {
         "\nScan of the rig's objects: %d frames, %zu of %zu cloud cells valid, %.0f frames/s\n",
         s.frames, s.valid_points, s.points, s.frames_per_second);
     std::printf(
-        "  table (flat plate across the field, %zu points): RMS to true plane %.4f mm, "
+        "  table (flat plate across the field, > 5 mm from the prism, %zu points): RMS to true "
+        "plane %.4f mm, "
         "point error %.4f mm RMS, flatness %.4f mm\n",
         s.table.points, s.table.rms_to_plane_mm, s.table.point_rms_mm, s.table.flatness_mm);
     std::printf("  cloud: %s\n", s.cloud_file.c_str());
@@ -138,20 +146,25 @@ int runDemo(Args& args) {
   auto nanToNull = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
   if (r.galvo) {
     const auto& g = *r.galvo;
-    j["galvo"] = {{"model", g.model},
-                  {"voltages", g.voltages},
-                  {"rms_mm", g.rms_mm},
-                  {"holdout_rms_mm", nanToNull(g.holdout_rms_mm)},
-                  {"comparison",
-                   {{"model", g.other_model},
-                    {"rms_mm", g.other_rms_mm},
-                    {"holdout_rms_mm", nanToNull(g.other_holdout_rms_mm)}}},
-                  {"calibrated_voltages",
-                   {{"max_angle_error_deg", g.calibrated.worst_angle_deg},
-                    {"max_offset_error_mm", g.calibrated.worst_offset_mm}}},
-                  {"between_voltages",
-                   {{"max_angle_error_deg", g.between.worst_angle_deg},
-                    {"max_offset_error_mm", g.between.worst_offset_mm}}}};
+    j["galvo"] = {
+        {"model", g.model},
+        {"voltages", g.voltages},
+        {"rms_mm", g.rms_mm},
+        {"holdout_rms_mm", nanToNull(g.holdout_rms_mm)},
+        {"comparison",
+         {{"model", g.other_model},
+          {"rms_mm", g.other_rms_mm},
+          {"holdout_rms_mm", nanToNull(g.other_holdout_rms_mm)}}},
+        {"calibrated_voltages",
+         {{"max_angle_error_deg", g.calibrated.worst_angle_deg},
+          {"max_offset_error_mm", g.calibrated.worst_offset_mm},
+          {"camera_frame_max_angle_error_deg", g.calibrated_camera_frame.worst_angle_deg},
+          {"camera_frame_max_offset_error_mm", g.calibrated_camera_frame.worst_offset_mm}}},
+        {"between_voltages",
+         {{"max_angle_error_deg", g.between.worst_angle_deg},
+          {"max_offset_error_mm", g.between.worst_offset_mm},
+          {"camera_frame_max_angle_error_deg", g.between_camera_frame.worst_angle_deg},
+          {"camera_frame_max_offset_error_mm", g.between_camera_frame.worst_offset_mm}}}};
   }
   if (r.scan) {
     const auto& s = *r.scan;

@@ -15,9 +15,18 @@ struct PlaneErrors {
   double worst_offset_mm = 0;  // at the true plane's point nearest (0, 0, 900) mm in cam
 };
 
-// Estimated laser planes against the rig's nominal (jitter-free) planes at `voltages`.
+// Estimated laser planes against the rig's nominal (jitter-free) planes at `voltages`, the true
+// planes first turned by `R_frame` (true camera frame -> the frame the estimate lives in).
 PlaneErrors galvoPlaneErrors(const sim::Rig& rig, const GalvoModel& model,
-                             const std::vector<double>& voltages);
+                             const std::vector<double>& voltages,
+                             const Eigen::Matrix3d& R_frame = Eigen::Matrix3d::Identity());
+
+// The frame a calibrated camera model defines, against the true one: a principal-point error
+// (dcx, dcy) turns every ray by about (dcx / fx, dcy / fy) rad, so everything measured with that
+// model (board poses, laser planes, clouds) lives in a frame turned by that much. At 900 mm,
+// 0.05 px of cx moves a plane 0.02 mm. A hand-eye calibration made with the same model absorbs
+// it; galvoPlaneErrors(..., calibratedCameraFrame(...)) is the laser-plane method's own error.
+Eigen::Matrix3d calibratedCameraFrame(const CameraModel& truth, const CameraModel& calibrated);
 
 struct SurfaceErrors {
   size_t points = 0;
@@ -28,6 +37,12 @@ struct SurfaceErrors {
 
 // Cloud points (camera frame) within `band_mm` of the true plane `truth_cam`.
 SurfaceErrors planeScanErrors(const OrganizedCloud& cloud, const Plane& truth_cam, double band_mm);
+
+// The table on its own: cloud points (camera frame) within `band_mm` of the rig's table plane and
+// more than `margin_mm` outside the footprint of every prism on it, so that the prism's edges and
+// the stripe's step onto it are not scored as the plate.
+SurfaceErrors tableScanErrors(const OrganizedCloud& cloud, const sim::Rig& rig, double band_mm,
+                              double margin_mm);
 
 // The rig's first plane object (the table) in the camera frame.
 Plane tablePlaneInCamera(const sim::Rig& rig);

@@ -147,6 +147,9 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
     between.push_back(0.5 * (calibrated[i] + calibrated[i + 1]));
   g.calibrated = galvoPlaneErrors(o.rig, gr.calibration.model, calibrated);
   g.between = galvoPlaneErrors(o.rig, gr.calibration.model, between);
+  const Eigen::Matrix3d R_frame = calibratedCameraFrame(a.truth, a.estimated);
+  g.calibrated_camera_frame = galvoPlaneErrors(o.rig, gr.calibration.model, calibrated, R_frame);
+  g.between_camera_frame = galvoPlaneErrors(o.rig, gr.calibration.model, between, R_frame);
   r.galvo = g;
   if (o.scan_steps > 0) {
     ScanOptions sc;
@@ -160,8 +163,9 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
     s.valid_points = sr.cloud.validCount();
     s.frames_per_second = sr.frames_per_second;
     s.cloud_file = sc.out;
-    // Table points only: within 3 mm of the true table plane (the prism stands 40 mm tall).
-    s.table = planeScanErrors(sr.cloud, tablePlaneInCamera(o.rig), 3.0);
+    // The table on its own: within 3 mm of its true plane (the prism stands 40 mm tall) and more
+    // than 5 mm outside the prism's footprint (its edges and the stripe's step onto it).
+    s.table = tableScanErrors(sr.cloud, o.rig, 3.0, kTableMarginMm);
     r.scan = s;
   }
   if (!experiments) return r;

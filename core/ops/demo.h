@@ -48,8 +48,14 @@ struct GalvoAccuracy {
   int voltages = 0;
   double rms_mm = 0, holdout_rms_mm = 0, other_rms_mm = 0, other_holdout_rms_mm = 0;
   PlaneErrors calibrated, between;  // at the calibrated voltages and midway between them
+  // The same in the calibrated camera's frame (calibratedCameraFrame): without the turn of the
+  // whole frame that the camera's principal-point error brings.
+  PlaneErrors calibrated_camera_frame, between_camera_frame;
   double seconds = 0;
 };
+
+// The demo scores the table on its own, this far (mm, in the table plane) outside the prism.
+constexpr double kTableMarginMm = 5.0;
 
 struct ScanAccuracy {
   int frames = 0;

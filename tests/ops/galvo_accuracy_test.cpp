@@ -39,11 +39,15 @@ test::TempDir* GalvoAccuracy::tmp_ = nullptr;
 // points ~0.02 mm off the true sheet (with the true intrinsics they are within 0.003 mm), and
 // the planes land at ~0.04 mm (mirror) / ~0.05 mm (paper). The bounds below are what is
 // achieved today, so a regression shows; the figures are printed. See the issue note.
+// In the calibrated camera's own frame (calibratedCameraFrame: without the turn of every ray that
+// the camera's principal-point error gives, which a hand-eye made with the same camera absorbs)
+// the mirror model meets the issue's bounds; `frame_bounds` checks that.
 struct Bounds {
   double angle_deg, offset_mm;
 };
 
-void checkModel(GalvoModelType type, const std::filesystem::path& dir, Bounds bounds) {
+void checkModel(GalvoModelType type, const std::filesystem::path& dir, Bounds bounds,
+                Bounds frame_bounds) {
   const sim::Rig rig = sim::builtinPaperRig();
   CalibrateGalvoOptions o;
   o.calib = dir / "calib.yaml";
@@ -67,6 +71,19 @@ void checkModel(GalvoModelType type, const std::filesystem::path& dir, Bounds bo
   EXPECT_LE(a.worst_offset_mm, bounds.offset_mm);
   EXPECT_LE(b.worst_angle_deg, bounds.angle_deg);
   EXPECT_LE(b.worst_offset_mm, bounds.offset_mm);
+  const Eigen::Matrix3d R_frame =
+      calibratedCameraFrame(rig.camera.model, readCalibration(o.calib).camera->model);
+  const PlaneErrors fa = galvoPlaneErrors(rig, r.calibration.model, calibrated, R_frame);
+  const PlaneErrors fb = galvoPlaneErrors(rig, r.calibration.model, between, R_frame);
+  std::printf(
+      "%s model in the calibrated camera's frame: calibrated: angle %.4f deg offset %.4f mm; "
+      "between: angle %.4f deg offset %.4f mm\n",
+      toString(type), fa.worst_angle_deg, fa.worst_offset_mm, fb.worst_angle_deg,
+      fb.worst_offset_mm);
+  EXPECT_LE(fa.worst_angle_deg, frame_bounds.angle_deg);
+  EXPECT_LE(fa.worst_offset_mm, frame_bounds.offset_mm);
+  EXPECT_LE(fb.worst_angle_deg, frame_bounds.angle_deg);
+  EXPECT_LE(fb.worst_offset_mm, frame_bounds.offset_mm);
   if (type == GalvoModelType::Mirror) {
     // The rig's mirror surface is 2 mm off its axis: the mirror model must explain held-out
     // voltages better than the paper's common-axis model.
@@ -77,9 +94,12 @@ void checkModel(GalvoModelType type, const std::filesystem::path& dir, Bounds bo
   EXPECT_TRUE(readCalibration(o.out).galvo.has_value());
 }
 
-TEST_F(GalvoAccuracy, PaperModel) { checkModel(GalvoModelType::Paper, tmp_->path(), {0.02, 0.08}); }
+TEST_F(GalvoAccuracy, PaperModel) {
+  checkModel(GalvoModelType::Paper, tmp_->path(), {0.02, 0.08}, {0.02, 0.05});
+}
 TEST_F(GalvoAccuracy, MirrorModel) {
-  checkModel(GalvoModelType::Mirror, tmp_->path(), {0.03, 0.15});
+  // Absolute: 0.008 deg / 0.039 mm today; in the camera's frame the issue's 0.01 deg / 0.02 mm.
+  checkModel(GalvoModelType::Mirror, tmp_->path(), {0.01, 0.045}, {0.01, 0.02});
 }
 
 }  // namespace
