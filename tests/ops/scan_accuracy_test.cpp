@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/io/calibration_file.h"
 #include "core/io/session.h"
 #include "core/ops/accuracy.h"
 #include "core/ops/calibrate_camera.h"
@@ -20,54 +21,97 @@
 namespace stria::ops {
 namespace {
 
-TEST(ScanAccuracy, FlatPlateAcrossTheField) {
-  test::TempDir tmp("stria-scan");
-  sim::Rig rig = sim::builtinPaperRig();
-  // Only the table: a flat, light plate ~900 mm from the camera over the whole field.
-  rig.objects.resize(1);
-  rig.objects[0].albedo = 0.7;
+// The whole chain on a plate: simulate, calibrate the camera and the galvo (the better model, as
+// stria demo does), scan `steps` frames, score against the truth.
+struct PlateRun {
+  SurfaceErrors plate;
+  PlaneErrors planes, planes_camera_frame;  // at the calibrated voltages
+  OrganizedCloud cloud;
+};
+
+PlateRun scanPlate(const sim::Rig& rig, int steps, const std::filesystem::path& dir) {
   SimulateOptions s;
   s.rig = rig;
-  s.out_dir = tmp / "session";
-  s.scan_steps = 200;
+  s.out_dir = dir / "session";
+  s.handeye_poses = 0;
+  s.scan_steps = steps;
   simulate(s);
   CalibrateCameraOptions c;
   c.board = BoardSpec::parse(readSessionInfo(s.out_dir).board);
   for (const auto& v : listCaptureViews(s.out_dir / "camera")) c.images.push_back(v.image);
-  c.out = tmp / "calib.yaml";
+  c.out = dir / "calib.yaml";
   calibrateCameraFromImages(c);
   CalibrateGalvoOptions g;
-  g.calib = g.out = tmp / "calib.yaml";
+  g.calib = g.out = dir / "calib.yaml";
   g.session = s.out_dir;
-  g.choose_better_model = true;  // as stria demo does
-  calibrateGalvoFromSession(g);
+  g.choose_better_model = true;
+  const CalibrateGalvoResult gr = calibrateGalvoFromSession(g);
   ScanOptions o;
-  o.calib = tmp / "calib.yaml";
+  o.calib = dir / "calib.yaml";
   o.session = s.out_dir;
-  o.out = tmp / "plate.ply";
-  const ScanResult r = scanSession(o);
-  ASSERT_EQ(r.cloud.height, 200);
-  EXPECT_EQ(r.cloud.width, rig.camera.model.height);
-  // The cloud file is organized and reads back.
-  const OrganizedCloud back = readCloud(o.out);
-  EXPECT_EQ(back.width, r.cloud.width);
-  EXPECT_EQ(back.validCount(), r.cloud.validCount());
-
-  // Truth (test only): the table plane.
-  const SurfaceErrors e = planeScanErrors(r.cloud, tablePlaneInCamera(rig), 5.0);
-  ASSERT_GT(e.points, r.cloud.size() / 2) << "most of the plate is seen";
-  const double rms_plane = e.rms_to_plane_mm, rms_point = e.point_rms_mm, flatness = e.flatness_mm;
+  o.out = dir / "plate.ply";
+  PlateRun run;
+  run.cloud = scanSession(o).cloud;
+  // Truth (test only).
+  run.plate = planeScanErrors(run.cloud, tablePlaneInCamera(rig), 5.0);
+  std::vector<double> voltages;
+  for (const auto& p : gr.calibration.planes) voltages.push_back(p.voltage);
+  run.planes = galvoPlaneErrors(rig, gr.calibration.model, voltages);
+  run.planes_camera_frame = galvoPlaneErrors(
+      rig, gr.calibration.model, voltages,
+      calibratedCameraFrame(rig.camera.model, readCalibration(o.calib).camera->model));
   std::printf(
-      "plate: %zu points, RMS to true plane %.4f mm, point error %.4f mm RMS, "
-      "flatness (own fit) %.4f mm\n",
-      e.points, rms_plane, rms_point, flatness);
+      "plate: %zu points, RMS to true plane %.4f mm, point error %.4f mm RMS, flatness (own fit) "
+      "%.4f mm; planes %.4f deg / %.4f mm, in the camera's frame %.4f deg / %.4f mm\n",
+      run.plate.points, run.plate.rms_to_plane_mm, run.plate.point_rms_mm, run.plate.flatness_mm,
+      run.planes.worst_angle_deg, run.planes.worst_offset_mm,
+      run.planes_camera_frame.worst_angle_deg, run.planes_camera_frame.worst_offset_mm);
+  return run;
+}
+
+// Only the table: a flat, light plate ~900 mm from the camera over the whole field.
+sim::Rig plateRig() {
+  sim::Rig rig = sim::builtinPaperRig();
+  rig.objects.resize(1);
+  rig.objects[0].albedo = 0.7;
+  return rig;
+}
+
+TEST(ScanAccuracy, FlatPlateAcrossTheField) {
+  test::TempDir tmp("stria-scan");
+  const sim::Rig rig = plateRig();
+  const PlateRun run = scanPlate(rig, 200, tmp.path());
+  ASSERT_EQ(run.cloud.height, 200);
+  EXPECT_EQ(run.cloud.width, rig.camera.model.height);
+  // The cloud file is organized and reads back.
+  const OrganizedCloud back = readCloud(tmp / "plate.ply");
+  EXPECT_EQ(back.width, run.cloud.width);
+  EXPECT_EQ(back.validCount(), run.cloud.validCount());
+  ASSERT_GT(run.plate.points, run.cloud.size() / 2) << "most of the plate is seen";
   // Issue 3 asks for <= 0.05 mm to the true plane and <= 0.1 mm point error: NOT MET. Measured
   // 0.092 / 0.103 mm (flatness 0.071). GalvoRepeatabilitySetsTheFloor shows why: with a perfect
-  // calibration the rig's galvo jitter alone leaves 0.059 mm. These bounds are today's figures,
-  // so a regression shows.
-  EXPECT_LE(rms_plane, 0.10);
-  EXPECT_LE(rms_point, 0.115);
-  EXPECT_LE(flatness, 0.08);
+  // calibration the rig's galvo jitter alone leaves 0.059 mm; WithARepeatableGalvo shows the rest
+  // of the chain meets the targets. These bounds are today's figures, so a regression shows.
+  EXPECT_LE(run.plate.rms_to_plane_mm, 0.10);
+  EXPECT_LE(run.plate.point_rms_mm, 0.115);
+  EXPECT_LE(run.plate.flatness_mm, 0.08);
+}
+
+TEST(ScanAccuracy, FlatPlateWithARepeatableGalvo) {
+  // The same chain and defaults (20 camera views, 11 x 4 galvo images, sensor noise, blur), with
+  // the galvo's angle jitter set to 0 in the rig: every accuracy target of issue 3 is met, the
+  // absolute plane offset apart, which is the camera's principal-point error (0.05 px of cx turns
+  // the camera frame by 22 urad, 0.02 mm at 900 mm; in the camera's own frame the planes meet it).
+  test::TempDir tmp("stria-scan");
+  sim::Rig rig = plateRig();
+  rig.galvo.angle_jitter_deg = 0;
+  const PlateRun run = scanPlate(rig, 100, tmp.path());
+  EXPECT_LE(run.plate.rms_to_plane_mm, 0.05);
+  EXPECT_LE(run.plate.point_rms_mm, 0.1);
+  EXPECT_LE(run.planes.worst_angle_deg, 0.01);
+  EXPECT_LE(run.planes_camera_frame.worst_angle_deg, 0.01);
+  EXPECT_LE(run.planes_camera_frame.worst_offset_mm, 0.02);
+  EXPECT_LE(run.planes.worst_offset_mm, 0.03) << "absolute: the principal point's share";
 }
 
 // What a perfect calibration would give on the same plate: stripe centres from rendered frames,
