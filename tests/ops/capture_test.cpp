@@ -257,15 +257,24 @@ TEST(Capture, RefusesWhileTheRobotMoves) {
   EXPECT_EQ(a.name, "view_000");
 }
 
-TEST(Capture, GalvoPoseWritesImagesAndIndexAndRestoresDevices) {
-  test::TempDir tmp("stria-capture");
-  VirtualCell cell(sim::builtinPaperRig(), quiet());
-  ProbeCamera probe(cell);
-  CaptureDevices d = all(cell);
-  d.camera = &probe;
-  const fs::path session = tmp / "session";
-  openCaptureSession(session, d, "chessboard:11x8:25");
-  const double exposure = probe.exposureUs();
+// A virtual cell whose camera is wrapped by a ProbeCamera (which records every shot), with a
+// capture session opened and the camera's exposure before the capture kept.
+class ProbedCapture : public ::testing::Test {
+ protected:
+  ProbedCapture() : probe(cell), d(all(cell)), session(tmp / "session") {
+    d.camera = &probe;
+    openCaptureSession(session, d, "chessboard:11x8:25");
+    exposure = probe.exposureUs();
+  }
+  test::TempDir tmp{"stria-capture"};
+  VirtualCell cell{sim::builtinPaperRig(), quiet()};
+  ProbeCamera probe;
+  CaptureDevices d;
+  fs::path session;
+  double exposure = 0;
+};
+
+TEST_F(ProbedCapture, GalvoPoseWritesImagesAndIndexAndRestoresDevices) {
   GalvoPosePlan plan;
   plan.voltages = {-2.0, -0.5, 1.25};
   plan.laser_exposure_factor = 0.5;
@@ -320,15 +329,7 @@ TEST(Capture, GalvoPoseWritesImagesAndIndexAndRestoresDevices) {
   EXPECT_FALSE(fs::exists(session / kGalvoDir / "pose_002"));
 }
 
-TEST(Capture, GalvoPoseCancelledOrFailingLeavesLaserOffAndIndexMatchingDisk) {
-  test::TempDir tmp("stria-capture");
-  VirtualCell cell(sim::builtinPaperRig(), quiet());
-  ProbeCamera probe(cell);
-  CaptureDevices d = all(cell);
-  d.camera = &probe;
-  const fs::path session = tmp / "session";
-  openCaptureSession(session, d, "chessboard:11x8:25");
-  const double exposure = probe.exposureUs();
+TEST_F(ProbedCapture, GalvoPoseCancelledOrFailingLeavesLaserOffAndIndexMatchingDisk) {
   GalvoPosePlan plan;
   plan.voltages = {-2.0, -1.0, 0.0, 1.0, 2.0};
 
@@ -365,15 +366,7 @@ TEST(Capture, GalvoPoseCancelledOrFailingLeavesLaserOffAndIndexMatchingDisk) {
   EXPECT_TRUE(filesLike(session / kGalvoDir / "pose_002", "U_", ".png").empty());
 }
 
-TEST(Capture, ScanSweepWritesFramesAndIndex) {
-  test::TempDir tmp("stria-capture");
-  VirtualCell cell(sim::builtinPaperRig(), quiet());
-  ProbeCamera probe(cell);
-  CaptureDevices d = all(cell);
-  d.camera = &probe;
-  const fs::path session = tmp / "session";
-  openCaptureSession(session, d, "chessboard:11x8:25");
-  const double exposure = probe.exposureUs();
+TEST_F(ProbedCapture, ScanSweepWritesFramesAndIndex) {
   ScanSweepPlan plan;
   plan.from_volts = -3;
   plan.to_volts = 3;
@@ -427,17 +420,9 @@ TEST(Capture, ScanSweepWritesFramesAndIndex) {
   EXPECT_EQ(filesLike(dir, "frame_", ".png").size(), 6u);
 }
 
-TEST(Capture, ScanSweepAutoExposureExposesForTheSurface) {
+TEST_F(ProbedCapture, ScanSweepAutoExposureExposesForTheSurface) {
   // The rig's dark table (albedo 0.3) at factor 0.5 shows a stripe far below the 80% target:
   // the test frames raise the exposure, and the sweep (background included) uses that.
-  test::TempDir tmp("stria-capture");
-  VirtualCell cell(sim::builtinPaperRig(), quiet());
-  ProbeCamera probe(cell);
-  CaptureDevices d = all(cell);
-  d.camera = &probe;
-  const fs::path session = tmp / "session";
-  openCaptureSession(session, d, "chessboard:11x8:25");
-  const double exposure = probe.exposureUs();
   ScanSweepPlan plan;
   plan.steps = 4;
   plan.exposure_factor = 0.5;
