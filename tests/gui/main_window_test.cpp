@@ -120,7 +120,10 @@ TEST(MainWindow, ScanShowsTheCloudAndLocatesThePrism) {
   // Frames are on disk and indexed, and the cloud file is where the dialog says.
   const auto sweeps = listIndexedFolders(dir / "session" / kScanDir, kScanIndexFile);
   ASSERT_EQ(sweeps.size(), 1u);
-  EXPECT_EQ(readLaserCaptureIndex(sweeps[0] / kScanIndexFile).files.size(), 400u);
+  const LaserCaptureIndex scan_index = readLaserCaptureIndex(sweeps[0] / kScanIndexFile);
+  EXPECT_EQ(scan_index.files.size(), 400u);
+  // Auto exposure is on by default: the dark table made it expose longer than the 0.5 start.
+  EXPECT_GT(scan_index.exposure, 0.6);
   EXPECT_TRUE(fs::exists(wb.cloudFile()));
   // The 3D view shows it.
   w.show3dView();
