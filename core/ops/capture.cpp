@@ -197,6 +197,10 @@ fs::path captureScanSweep(const CaptureDevices& d, const fs::path& session,
     reportProgress(progress, 0.0, "auto exposure: test frames");
     StripeExposureOptions eo;
     eo.full_scale_dn = std::ldexp(1.0, camera.bitDepth()) - 1;
+    // Within what the camera accepts, so a long exposure is capped rather than refused.
+    const auto [lo_us, hi_us] = camera.exposureRangeUs();
+    eo.min_factor = std::max(eo.min_factor, lo_us / guard.exposure_us);
+    eo.max_factor = std::max(eo.min_factor, std::min(eo.max_factor, hi_us / guard.exposure_us));
     d.laser->setOn(true);
     const StripeExposureResult e = chooseStripeExposure(
         plan.exposure_factor,

@@ -82,8 +82,14 @@ class ProbeCamera : public devices::Camera {
   cv::Size size() const override { return inner_.size(); }
   int bitDepth() const override { return inner_.bitDepth(); }
   double exposureUs() const override { return inner_.exposureUs(); }
-  void setExposureUs(double us) override { inner_.setExposureUs(us); }
-  std::pair<double, double> exposureRangeUs() const override { return inner_.exposureRangeUs(); }
+  void setExposureUs(double us) override {
+    if (range && !(us >= range->first && us <= range->second))
+      throw devices::DeviceError(description() + ": exposure outside the range");
+    inner_.setExposureUs(us);
+  }
+  std::pair<double, double> exposureRangeUs() const override {
+    return range ? *range : inner_.exposureRangeUs();
+  }
   double gainDb() const override { return inner_.gainDb(); }
   void setGainDb(double db) override { inner_.setGainDb(db); }
   devices::Frame grab(int timeout_ms) override {
@@ -94,6 +100,7 @@ class ProbeCamera : public devices::Camera {
   }
   std::vector<Shot> shots;
   int fail_at = -1;
+  std::optional<std::pair<double, double>> range;  // a narrower exposure range than the inner one
 
  private:
   VirtualCell& cell_;
@@ -451,6 +458,21 @@ TEST_F(ProbedCapture, ScanSweepAutoExposureExposesForTheSurface) {
   EXPECT_FALSE(level.saturated);
   // Afterwards everything is as before.
   EXPECT_FALSE(cell.laser().isOn());
+  EXPECT_DOUBLE_EQ(probe.exposureUs(), exposure);
+}
+
+TEST_F(ProbedCapture, ScanSweepAutoExposureStaysWithinTheCameraRange) {
+  // A camera that cannot expose longer than 1.2x its current exposure: the dark table wants
+  // about 1.5x (ScanSweepAutoExposureExposesForTheSurface) and gets the camera's maximum instead
+  // of a refused setting.
+  probe.range = std::pair<double, double>{20.0, 1.2 * exposure};
+  ScanSweepPlan plan;
+  plan.steps = 2;
+  plan.exposure_factor = 0.5;
+  const fs::path dir = captureScanSweep(d, session, plan);
+  const LaserCaptureIndex index = readLaserCaptureIndex(dir / kScanIndexFile);
+  EXPECT_NEAR(index.exposure, 1.2, 1e-9);
+  for (const Shot& s : probe.shots) EXPECT_LE(s.exposure_us, 1.2 * exposure * (1 + 1e-12));
   EXPECT_DOUBLE_EQ(probe.exposureUs(), exposure);
 }
 
