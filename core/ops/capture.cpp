@@ -215,9 +215,7 @@ fs::path captureScanSweep(const CaptureDevices& d, const fs::path& session,
         },
         eo);
     factor = e.factor;
-    reportProgress(progress, 0.0,
-                   "scan exposure factor " + std::to_string(factor) +
-                       (e.converged ? std::string() : " (auto exposure: " + e.note + ")"));
+    reportProgress(progress, 0.0, describe(e));
   }
   camera.setExposureUs(guard.exposure_us * factor);
   LaserCaptureIndex index;

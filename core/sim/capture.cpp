@@ -227,9 +227,7 @@ void captureScan(CaptureContext& ctx, const ScanPlan& plan, const Progress& prog
         },
         eo);
     exposure = e.factor;
-    reportProgress(progress, 0.0,
-                   "scan exposure " + std::to_string(exposure) +
-                       (e.converged ? std::string() : " (auto exposure: " + e.note + ")"));
+    reportProgress(progress, 0.0, describe(e));
   }
   LaserCaptureIndex index;
   index.exposure = exposure;

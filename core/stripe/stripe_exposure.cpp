@@ -19,17 +19,27 @@ void StripeExposureOptions::check() const {
   require(min_peak > 0, "min_peak must be > 0");
 }
 
+namespace {
+// The options' full scale, or the one of the frames' depth.
+double fullScale(const StripeExposureOptions& o, const std::vector<cv::Mat>& frames) {
+  if (o.full_scale_dn > 0 || frames.empty()) return o.full_scale_dn;
+  return frames.front().depth() == CV_8U ? 255.0 : 65535.0;
+}
+}  // namespace
+
+std::string describe(const StripeExposureResult& r) {
+  return "scan exposure factor " + std::to_string(r.factor) +
+         (r.converged ? std::string() : " (auto exposure: " + r.note + ")");
+}
+
 StripePeakLevel measureStripePeak(const std::vector<cv::Mat>& frames,
                                   const StripeExposureOptions& o) {
   o.check();
   StripeOptions so;
   so.min_peak = o.min_peak;
   std::vector<double> peaks;
-  double full_scale = o.full_scale_dn;
-  for (const cv::Mat& f : frames) {
-    if (full_scale == 0) full_scale = f.depth() == CV_8U ? 255.0 : 65535.0;
+  for (const cv::Mat& f : frames)
     for (const StripePoint& p : extractStripe(f, so).points) peaks.push_back(p.peak);
-  }
   StripePeakLevel level;
   level.points = peaks.size();
   if (peaks.empty()) return level;
@@ -37,7 +47,7 @@ StripePeakLevel measureStripePeak(const std::vector<cv::Mat>& frames,
                             static_cast<size_t>(std::floor(o.percentile * (peaks.size() - 1))));
   std::nth_element(peaks.begin(), peaks.begin() + static_cast<long>(k), peaks.end());
   level.peak_dn = peaks[k];
-  level.saturated = level.peak_dn >= full_scale - 0.5;
+  level.saturated = level.peak_dn >= fullScale(o, frames) - 0.5;
   return level;
 }
 
@@ -58,14 +68,13 @@ StripeExposureResult chooseStripeExposure(double start_factor,
   r.factor = start;
   double factor = start;
   bool measured = false;      // a factor with an unclipped stripe has been seen
+  bool last_clipped = false;  // the last round's stripe clipped
   double below_clip = start;  // when everything clipped: the last halved factor
   for (int round = 0; round < o.max_rounds; ++round) {
     const std::vector<cv::Mat> frames = grab(factor);
     r.rounds = round + 1;
-    double full_scale = o.full_scale_dn;
-    if (full_scale == 0 && !frames.empty())
-      full_scale = frames.front().depth() == CV_8U ? 255.0 : 65535.0;
     const StripePeakLevel level = measureStripePeak(frames, o);
+    last_clipped = level.points > 0 && level.saturated;
     double next = factor;
     if (level.points == 0) {
       r.note = "no stripe found in the test frames";
@@ -78,7 +87,7 @@ StripeExposureResult chooseStripeExposure(double start_factor,
       measured = true;
       r.factor = factor;
       r.peak_dn = level.peak_dn;
-      const double target = o.target_fraction * full_scale;
+      const double target = o.target_fraction * fullScale(o, frames);
       if (std::abs(level.peak_dn - target) <= o.tolerance * target) {
         r.converged = true;
         r.note.clear();
@@ -94,7 +103,7 @@ StripeExposureResult chooseStripeExposure(double start_factor,
     }
     factor = next;
   }
-  if (!measured) r.factor = r.note.rfind("the stripe clips", 0) == 0 ? below_clip : start;
+  if (!measured) r.factor = last_clipped ? below_clip : start;
   return r;
 }
 

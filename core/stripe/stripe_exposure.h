@@ -32,6 +32,9 @@ struct StripeExposureResult {
   std::string note;        // why it did not converge (empty when it did)
 };
 
+// "scan exposure factor F", plus the note when the loop did not converge (progress messages).
+std::string describe(const StripeExposureResult& result);
+
 // The percentile raw stripe peak (DN) over `frames`, and how many stripe points it rests on
 // (0: no stripe found). `saturated` is set when that peak is at full scale.
 struct StripePeakLevel {
