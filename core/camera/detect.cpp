@@ -4,9 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "core/camera/circle_grid.h"
 
 namespace stria {
 
@@ -91,42 +92,6 @@ bool detectClassic(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::
   return true;
 }
 
-bool detectCircles(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f>* pts) {
-  cv::SimpleBlobDetector::Params params;
-  params.minArea = 10;
-  // Large circles (a close board) can cover a good part of the image.
-  params.maxArea = static_cast<float>(gray.total()) / 4.f;
-  params.minDistBetweenBlobs = 5;
-  params.filterByInertia = true;
-  params.minInertiaRatio = 0.05f;  // strongly foreshortened circles are thin ellipses
-  params.filterByConvexity = true;
-  params.minConvexity = 0.8f;
-  std::vector<cv::KeyPoint> blobs;
-  cv::SimpleBlobDetector::create(params)->detect(gray, blobs);
-  const size_t n = static_cast<size_t>(board.pointCount());
-  if (blobs.size() < n) return false;
-  // OpenCV's grid search grows about cubically with the number of candidates (minutes for a
-  // few thousand blobs of a textured or noisy image), so keep only the largest candidates:
-  // the board's circles are normally the biggest blobs in a calibration image.
-  const size_t cap = std::max(3 * n, n + 150);
-  if (blobs.size() > cap) {
-    std::stable_sort(blobs.begin(), blobs.end(),
-                     [](const cv::KeyPoint& a, const cv::KeyPoint& b) { return a.size > b.size; });
-    blobs.resize(cap);
-  }
-  std::vector<cv::Point2f> centres;
-  centres.reserve(blobs.size());
-  for (const auto& k : blobs) centres.push_back(k.pt);
-  const int base = board.type == BoardType::AsymmetricCircles ? cv::CALIB_CB_ASYMMETRIC_GRID
-                                                              : cv::CALIB_CB_SYMMETRIC_GRID;
-  // With no blob detector, findCirclesGrid takes the candidate centres in place of an image.
-  const cv::Ptr<cv::FeatureDetector> none;
-  if (cv::findCirclesGrid(centres, board.patternSize(), *pts, base, none)) return true;
-  pts->clear();
-  return cv::findCirclesGrid(centres, board.patternSize(), *pts, base | cv::CALIB_CB_CLUSTERING,
-                             none);
-}
-
 }  // namespace
 
 cv::Mat toGray8(const cv::Mat& image) {
@@ -169,7 +134,7 @@ Detection detectBoard(const cv::Mat& image, const BoardSpec& board, ChessboardDe
       pts.clear();
       if (detectClassic(gray, board, &pts)) d.method = "classic";
     }
-  } else if (detectCircles(gray, board, &pts)) {
+  } else if (findCircleGrid(gray, board, &pts)) {
     d.method = "circles";
   }
   if (d.method.empty() || pts.size() != static_cast<size_t>(board.pointCount())) {
