@@ -255,13 +255,7 @@ void LiveView::setRoi(const QRect& roi) {
   const QRect normalized = roi.isEmpty() ? QRect() : roi;
   if (normalized == roi_) return;
   roi_ = normalized;
-  if (show_roi_) update();
-}
-
-void LiveView::setShowRoi(bool show) {
-  if (show == show_roi_) return;
-  show_roi_ = show;
-  if (!roi_.isEmpty()) update();
+  update();
 }
 
 void LiveView::setShowSaturation(bool show) {
@@ -465,7 +459,7 @@ void LiveView::paintEvent(QPaintEvent* event) {
       painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
     }
     painter.setRenderHint(QPainter::Antialiasing, true);
-    if (show_roi_) drawRoi(painter);
+    drawRoi(painter);
     if (show_stripe_) drawStripePoints(painter);
     if (show_corners_) drawCorners(painter);
     painter.setRenderHint(QPainter::Antialiasing, false);

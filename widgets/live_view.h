@@ -46,7 +46,6 @@ class LiveView : public QWidget {
   // 16-bit; with no image, that of a 16-bit image).
   int bitDepth() const;
   bool hasImage() const { return !raw_.empty(); }
-  QSize imageSize() const { return QSize(raw_.cols, raw_.rows); }
   // The raw frame (8-bit and BGR: a view of displayImage()'s pixels; 16-bit: its own copy).
   const cv::Mat& rawImage() const { return raw_; }
   // The 8-bit image drawn (Grayscale8 or BGR888).
@@ -62,13 +61,6 @@ class LiveView : public QWidget {
   QPointF widgetToImage(QPointF widget_point) const;
   QPointF imageToWidget(QPointF image_point) const;
 
-  bool showCorners() const { return show_corners_; }
-  bool showStripePoints() const { return show_stripe_; }
-  bool showRoi() const { return show_roi_; }
-  bool showSaturation() const { return show_saturation_; }
-  bool showInfo() const { return show_info_; }
-  double frameRate() const { return fps_; }
-  QRect roi() const { return roi_; }
   // The text of the information box: image size, bit depth, zoom, frame rate, and on the second
   // line the hovered pixel "u, v: value".
   QString infoText() const;
@@ -87,10 +79,9 @@ class LiveView : public QWidget {
   // Stripe centres in image coordinates, drawn as cyan dots.
   void setStripePoints(const std::vector<cv::Point2f>& points);
   void setShowStripePoints(bool show);
-  // Region of interest in pixel indices (QRect(x, y, w, h) covers pixels x..x+w-1); an empty
-  // rect hides it.
+  // Region of interest in pixel indices (QRect(x, y, w, h) covers pixels x..x+w-1), drawn as a
+  // dashed yellow rectangle; an empty rect hides it.
   void setRoi(const QRect& roi);
-  void setShowRoi(bool show);
   // Paints red the pixels at the maximum value of the bit depth (any channel for BGR).
   void setShowSaturation(bool show);
   // The information box in the bottom-left corner.
@@ -159,7 +150,6 @@ class LiveView : public QWidget {
   QRect roi_;
   bool show_corners_ = true;
   bool show_stripe_ = true;
-  bool show_roi_ = true;
   bool show_saturation_ = false;
   bool show_info_ = true;
   double fps_ = 0.0;

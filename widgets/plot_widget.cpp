@@ -199,12 +199,6 @@ void PlotWidget::setYRange(double lo, double hi) {
   changed();
 }
 
-void PlotWidget::setAutoRange() {
-  x_range_.reset();
-  y_range_.reset();
-  changed();
-}
-
 void PlotWidget::setEqualAspect(bool equal) {
   equal_aspect_ = equal;
   changed();

@@ -64,7 +64,6 @@ class PlotWidget : public QWidget {
   // Fixed axis ranges instead of the automatic ones (data bounds plus a small margin).
   void setXRange(double lo, double hi);
   void setYRange(double lo, double hi);
-  void setAutoRange();
   // Same pixels per unit on both axes (numeric x axes only): the ranges are widened to fit.
   void setEqualAspect(bool equal);
 

@@ -51,6 +51,10 @@ namespace stria::widgets {
 
 namespace {
 
+constexpr double kPointSize = 2.0;  // cloud points, pixels
+// Per cloud while the camera moves: larger clouds draw every k-th point.
+constexpr vtkIdType kPointBudget = 150000;
+
 template <class T>
 using Ptr = vtkSmartPointer<T>;
 
@@ -236,10 +240,7 @@ struct SceneView::Impl {
   Ptr<vtkLookupTable> primary_lut;
   Ptr<vtkLookupTable> grey_lut;
   Ptr<vtkTextActor> frame_label;
-  bool scalar_bar_wanted = true;
   bool render_pending = false;
-  double point_size = 2.0;
-  vtkIdType point_budget = 150000;  // per cloud while the camera moves; 0 = no decimation
   bool preview_active = false;
   std::vector<unsigned long> style_observers;
 
@@ -404,8 +405,6 @@ void SceneView::endInteractivePreview() {
 
 bool SceneView::interactivePreviewActive() const { return impl_->preview_active; }
 
-void SceneView::setInteractivePointBudget(int points) { impl_->point_budget = std::max(0, points); }
-
 vtkRenderer* SceneView::renderer() const { return impl_->renderer; }
 vtkGenericOpenGLRenderWindow* SceneView::renderWindow() const { return impl_->window; }
 
@@ -452,15 +451,15 @@ void SceneView::setCloud(const std::string& name, const stria::OrganizedCloud& c
   e.mapper = cloudMapper(e.poly);
   // A decimated copy (same points and scalars, every k-th vertex) drawn while the camera moves,
   // so rotating stays fluid on software OpenGL too.
-  if (d.point_budget > 0 && count > d.point_budget) {
+  if (count > kPointBudget) {
     e.preview_poly = make<vtkPolyData>();
     e.preview_poly->SetPoints(points);
-    e.preview_poly->SetVerts(vertexCells(count, (count + d.point_budget - 1) / d.point_budget));
+    e.preview_poly->SetVerts(vertexCells(count, (count + kPointBudget - 1) / kPointBudget));
     e.preview_mapper = cloudMapper(e.preview_poly);
   }
   e.actor = make<vtkActor>();
   e.actor->SetMapper(e.mapper);
-  e.actor->GetProperty()->SetPointSize(static_cast<float>(d.point_size));
+  e.actor->GetProperty()->SetPointSize(static_cast<float>(kPointSize));
   e.actor->GetProperty()->SetRepresentationToPoints();
   e.actor->GetProperty()->LightingOff();
   d.add(e.actor);
@@ -521,13 +520,6 @@ int SceneView::renderedPointCount(const std::string& name) const {
 void SceneView::setCloudColoring(CloudColoring coloring) {
   coloring_ = coloring;
   updateColoring();
-  requestRender();
-}
-
-void SceneView::setPointSize(double pixels) {
-  impl_->point_size = std::max(1.0, pixels);
-  for (auto& [name, e] : impl_->clouds)
-    e.actor->GetProperty()->SetPointSize(static_cast<float>(impl_->point_size));
   requestRender();
 }
 
@@ -614,7 +606,7 @@ void SceneView::updateColoring() {
     }
   }
   d.scalar_bar->SetTitle(utf8(color_quantity_).c_str());
-  d.scalar_bar->SetVisibility(d.scalar_bar_wanted && !primary_sets.empty());
+  d.scalar_bar->SetVisibility(!primary_sets.empty());
   d.scalar_bar->Modified();
 }
 
@@ -944,7 +936,7 @@ std::optional<std::pair<std::string, int>> SceneView::pickAt(QPoint widget_pos) 
   // the nearest one; among them the one closest to the cursor.
   double front = std::numeric_limits<double>::infinity();
   for (const auto& c : candidates) front = std::min(front, c.depth);
-  const double band = proj.pixelSize(std::max(front, 0.0)) * (2 * radius + impl_->point_size);
+  const double band = proj.pixelSize(std::max(front, 0.0)) * (2 * radius + kPointSize);
   const Candidate* best = nullptr;
   for (const auto& c : candidates) {
     if (c.depth > front + band) continue;
@@ -1114,12 +1106,6 @@ void SceneView::setGradientBackground(bool on) {
 void SceneView::setOrientationMarkerVisible(bool visible) {
   impl_->marker_widget->SetEnabled(visible ? 1 : 0);
   if (visible) impl_->marker_widget->InteractiveOff();
-  requestRender();
-}
-
-void SceneView::setScalarBarVisible(bool visible) {
-  impl_->scalar_bar_wanted = visible;
-  updateColoring();
   requestRender();
 }
 

@@ -64,10 +64,8 @@ class SceneView : public QWidget {
   int renderedPointCount(const std::string& name) const;  // valid points drawn; 0 if unknown
   void setCloudColoring(CloudColoring coloring);
   CloudColoring cloudColoring() const { return coloring_; }
-  void setPointSize(double pixels);
-  // While the camera is being dragged, clouds larger than this draw every k-th point only (full
-  // detail again on release). Applies to clouds set afterwards; 0 disables. Default 150000.
-  void setInteractivePointBudget(int points);
+  // While the camera is being dragged, clouds of more than 150000 points draw every k-th point
+  // only (full detail again on release).
   bool interactivePreviewActive() const;
   // The colour range and quantity (scalar bar title) currently shown; (0, 0) and empty without
   // clouds.
@@ -117,7 +115,6 @@ class SceneView : public QWidget {
   // outside the widget. (-1, -1) when the point is behind the camera.
   QPoint projectToWidget(const Eigen::Vector3d& p) const;
   void setPickingEnabled(bool enabled) { picking_enabled_ = enabled; }
-  bool pickingEnabled() const { return picking_enabled_; }
   void setPickTolerance(int pixels) { pick_tolerance_px_ = pixels; }
 
   // ---- Camera presets (display frame axes): front looks along +y with z up, top looks down -z
@@ -128,13 +125,11 @@ class SceneView : public QWidget {
   void viewIsometric();
   void viewFit();  // all visible scene content (not the orientation marker or the scalar bar)
   void setDisplayFrameName(const std::string& name);  // shown top left; "" hides the label
-  const std::string& displayFrameName() const { return display_frame_; }
 
   // ---- Look. Defaults: dark grey gradient and the orientation marker on. A flat background
   // without the marker makes an empty scene a single colour (for pixel tests).
   void setGradientBackground(bool on);
   void setOrientationMarkerVisible(bool visible);
-  void setScalarBarVisible(bool visible);
 
   // ---- Rendering.
   void render();

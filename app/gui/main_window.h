@@ -40,8 +40,6 @@ class MainWindow : public QMainWindow {
   widgets::SceneView* sceneView() const { return scene_view_; }
   QTabWidget* tabs() const { return tabs_; }
   TargetPanel* targetPanel() const { return target_panel_; }
-  RobotPanel* robotPanel() const { return robot_panel_; }
-  TeachPanel* teachPanel() const { return teach_panel_; }
   ScanDialog* scanDialog() const;
   QAction* action(const QString& name) const;  // menu actions by objectName, for tests and tour
   LiveFeed* liveFeed() const { return feed_; }

@@ -19,7 +19,6 @@ class MotionRunner : public QObject {
   explicit MotionRunner(QObject* parent = nullptr);
   ~MotionRunner() override;  // cancels a running motion (which stops the robot) and waits
 
-  void setOptions(const ops::MotionOptions& options) { options_ = options; }
   const ops::MotionOptions& options() const { return options_; }
 
   // Sends `command` to `robot`; false with `error` set when no robot is given, one is running,

@@ -34,7 +34,6 @@ class RobotPanel : public QWidget {
   bool isConnected();
   JogControls* jogControls() const { return jog_; }
   QPushButton* stopButton() const { return stop_; }
-  QShortcut* stopShortcut() const { return esc_; }
   // One more application-wide Esc = STOP owned by `owner` (the main window), so Esc still stops
   // the robot while this dock is hidden (a QShortcut only fires while its widget is visible).
   QShortcut* addStopShortcut(QWidget* owner);

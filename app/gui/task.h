@@ -25,7 +25,6 @@ class Task : public QObject {
   void start(Work work);
   void cancel() { cancel_requested_ = true; }
   bool running() const { return running_; }
-  bool cancelRequested() const { return cancel_requested_; }
   // Runs the event loop until the task ends (tests, the screenshot tour); false on timeout.
   bool wait(int timeout_ms);
 

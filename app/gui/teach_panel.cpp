@@ -175,8 +175,6 @@ void TeachPanel::setRobotPanel(RobotPanel* robot) {
   move_->setEnabled(robot_ && selectedRow() >= 0);
 }
 
-double TeachPanel::radiusMm() const { return radius_->value(); }
-void TeachPanel::setRadiusMm(double radius_mm) { radius_->setValue(radius_mm); }
 QString TeachPanel::lastMessage() const { return message_->text(); }
 
 void TeachPanel::fail(const QString& why) {

@@ -44,8 +44,6 @@ class TeachPanel : public QWidget {
 
   // "Move there" goes through this panel's moveToTarget (plan, preview, confirmation).
   void setRobotPanel(RobotPanel* robot);
-  double radiusMm() const;
-  void setRadiusMm(double radius_mm);
   QTableWidget* table() const { return table_; }
   QString lastMessage() const;
 

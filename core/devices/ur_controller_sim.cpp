@@ -236,7 +236,7 @@ struct UrControllerSim::Impl {
   std::list<std::unique_ptr<Connection>> connections;
   std::mutex backend_mutex;  // the backend is called from every connection thread
   mutable std::mutex log_mutex;
-  std::vector<std::string> lines, errors;
+  std::vector<std::string> lines;
 
   Impl(Robot& b, UrControllerSimOptions o) : backend(b), options(std::move(o)) {}
 
@@ -455,11 +455,6 @@ struct UrControllerSim::Impl {
     return ur::encodeRobotState(subs);
   }
 
-  void logError(const std::string& e) {
-    std::lock_guard lock(log_mutex);
-    errors.push_back(e);
-  }
-
   // Runs one interpreted call; throws ScriptError / std::exception with the reason.
   void execute(const Call& c) {
     const auto speed = [&](size_t index, double fallback) {
@@ -571,7 +566,6 @@ struct UrControllerSim::Impl {
           failure = run(body, true);
         }
         if (failure) {
-          logError(failure->text);
           c.socket.sendAll(
               ur::encodeRuntimeExceptionMessage(micros(), failure->line, 0, failure->text));
         }
@@ -650,9 +644,4 @@ std::vector<std::string> UrControllerSim::scriptLines() const {
   std::lock_guard lock(impl_->log_mutex);
   return impl_->lines;
 }
-std::vector<std::string> UrControllerSim::errorsSent() const {
-  std::lock_guard lock(impl_->log_mutex);
-  return impl_->errors;
-}
-
 }  // namespace stria::devices

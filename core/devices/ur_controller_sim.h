@@ -63,8 +63,6 @@ class UrControllerSim {
   // URScript received on the secondary port: the non-empty lines, in order.
   int scriptLinesReceived() const;
   std::vector<std::string> scriptLines() const;
-  // Runtime exception texts sent back, in order.
-  std::vector<std::string> errorsSent() const;
 
  private:
   struct Impl;

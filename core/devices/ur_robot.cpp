@@ -623,15 +623,6 @@ std::optional<ur::KinematicsInfo> UrRobot::controllerKinematics() const {
   std::lock_guard lock(mutex_);
   return controller_kinematics_;
 }
-std::optional<ur::ConfigurationData> UrRobot::controllerConfiguration() const {
-  std::lock_guard lock(mutex_);
-  return controller_configuration_;
-}
-int UrRobot::softwareMajorVersion() const {
-  std::lock_guard lock(mutex_);
-  return secondary_major_;
-}
-
 const DhRobot& UrRobot::plannable(const char* what) {
   if (!kinematics_)
     refuse(std::string(what) + ": no kinematics to plan with: " + kinematics_refusal_ +

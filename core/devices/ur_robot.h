@@ -135,8 +135,6 @@ class UrRobot : public Robot {
 
   // What the controller said about its arm at connect().
   std::optional<ur::KinematicsInfo> controllerKinematics() const;
-  std::optional<ur::ConfigurationData> controllerConfiguration() const;
-  int softwareMajorVersion() const;
 
   std::string description() const override;
   RobotStatus status() override;

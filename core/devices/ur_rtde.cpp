@@ -459,11 +459,7 @@ RtdePacket RtdeClient::awaitReply(RtdeCommand type, Clock::time_point deadline) 
   for (;;) {
     while (takeRtdePacket(rx_, p)) {
       if (p.type == static_cast<uint8_t>(type)) return p;
-      if (p.type == static_cast<uint8_t>(RtdeCommand::TextMessage)) {
-        std::lock_guard lock(mutex_);
-        texts_.push_back(decodeRtdeTextMessage(p.payload));
-      }
-      // Anything else (a stray data package) is skipped during the handshake.
+      // Anything else (a stray data package, a text message) is skipped during the handshake.
     }
     const double left = std::chrono::duration<double>(deadline - Clock::now()).count();
     if (left <= 0)
@@ -614,10 +610,6 @@ void RtdeClient::readerLoop() {
           package.received = last_data = Clock::now();
           std::lock_guard lock(mutex_);
           latest_ = std::move(package);
-        } else if (type == RtdeCommand::TextMessage) {
-          const RtdeTextMessage m = decodeRtdeTextMessage(p.payload);
-          std::lock_guard lock(mutex_);
-          texts_.push_back(m);
         } else if (type == RtdeCommand::ControlPackageStart ||
                    type == RtdeCommand::ControlPackagePause) {
           const int accepted = ByteReader(p.payload, where_ + " control reply").u8();
@@ -689,10 +681,6 @@ int RtdeClient::recipeId() const {
 std::optional<RtdeDataPackage> RtdeClient::latest() const {
   std::lock_guard lock(mutex_);
   return latest_;
-}
-std::vector<RtdeTextMessage> RtdeClient::takeTextMessages() {
-  std::lock_guard lock(mutex_);
-  return std::exchange(texts_, {});
 }
 
 }  // namespace stria::devices::ur

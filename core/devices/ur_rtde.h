@@ -73,7 +73,6 @@ class TcpSocket {
 
   // Throws std::runtime_error("host:port: ...") on resolve/connect failure or timeout.
   static TcpSocket connect(const std::string& host, int port, double timeout_s);
-  bool isOpen() const { return fd_ >= 0; }
   const std::string& peer() const { return peer_; }
   // Sends everything; throws std::runtime_error naming the peer on failure.
   void sendAll(const std::string& bytes);
@@ -211,7 +210,8 @@ class RtdeClient {
   RtdeClient& operator=(const RtdeClient&) = delete;
 
   // Protocol version 2, controller version, output recipe, start; then a reader thread keeps the
-  // latest data package. Throws std::runtime_error naming host:port and the failed step (a
+  // latest data package (text messages from the controller are skipped: its errors come over the
+  // secondary interface). Throws std::runtime_error naming host:port and the failed step (a
   // NOT_FOUND recipe variable is named). Reconnects when already connected.
   void connect(const std::string& host);
   void disconnect();
@@ -230,8 +230,6 @@ class RtdeClient {
   std::vector<RtdeType> recipeTypes() const;
   int recipeId() const;
   std::optional<RtdeDataPackage> latest() const;
-  // Text messages received from the controller since the last call.
-  std::vector<RtdeTextMessage> takeTextMessages();
 
  private:
   RtdePacket awaitReply(RtdeCommand type, std::chrono::steady_clock::time_point deadline);
@@ -256,7 +254,6 @@ class RtdeClient {
   std::vector<RtdeType> types_;
   int recipe_id_ = 0;
   std::optional<RtdeDataPackage> latest_;
-  std::vector<RtdeTextMessage> texts_;
   std::map<uint8_t, int> control_replies_;  // 'S'/'P' -> accepted (0/1), consumed by waiters
   std::mutex send_mutex_;
 };

@@ -57,7 +57,6 @@ void LiveScan::addFrame(int row, double voltage, const cv::Mat& image, double ex
     }
     cloud_.frame = "base";
   }
-  ++frames_done_;
 }
 
 }  // namespace stria::ops

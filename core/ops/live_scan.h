@@ -25,7 +25,6 @@ class LiveScan {
   // stripe options leave it on Auto.
   void addFrame(int row, double voltage, const cv::Mat& image, double exposure);
   const OrganizedCloud& cloud() const { return cloud_; }
-  int framesDone() const { return frames_done_; }
 
  private:
   RigCalibration calibration_;
@@ -35,7 +34,6 @@ class LiveScan {
   cv::Mat laser_off_;
   double laser_off_exposure_ = 1.0;
   OrganizedCloud cloud_;
-  int frames_done_ = 0;
 };
 
 }  // namespace stria::ops

@@ -186,8 +186,6 @@ void CameraBoardPage::setSessionDir(const fs::path& dir) {
 }
 
 bool CameraBoardPage::resume() const { return resume_->isEnabled() && resume_->isChecked(); }
-void CameraBoardPage::setResume(bool resume) { resume_->setChecked(resume); }
-
 void CameraBoardPage::initializePage() { sessionChanged(); }
 
 void CameraBoardPage::boardChanged() {

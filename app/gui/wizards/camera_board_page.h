@@ -33,7 +33,6 @@ class CameraBoardPage : public QWizardPage {
   void setSessionDir(const std::filesystem::path& dir);
   int existingViewCount() const { return existing_views_; }
   bool resume() const;
-  void setResume(bool resume);
 
   void initializePage() override;
   bool validatePage() override;

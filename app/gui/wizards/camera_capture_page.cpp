@@ -185,7 +185,6 @@ QStringList CameraCapturePage::viewNames() const {
   return names;
 }
 
-bool CameraCapturePage::autoCapture() const { return auto_->isChecked(); }
 bool CameraCapturePage::robotBusy() const { return runner_->busy(); }
 int CameraCapturePage::plannedViewCount() const { return static_cast<int>(runner_->plan().size()); }
 

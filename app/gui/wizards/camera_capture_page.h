@@ -45,12 +45,10 @@ class CameraCapturePage : public QWizardPage {
 
   int viewCount() const { return static_cast<int>(captured_.size()); }
   QStringList viewNames() const;
-  bool autoCapture() const;
   bool capturing() const { return capture_task_ != nullptr; }
   bool robotBusy() const;
   int plannedViewCount() const;
   const ops::CaptureCoverage& coverage() const { return coverage_; }
-  const std::optional<LiveDetection>& lastLiveDetection() const { return last_live_; }
   CameraPlanRunner& runner() const { return *runner_; }
   widgets::LiveView& liveView() const { return *live_; }
   QListWidget& viewList() const;

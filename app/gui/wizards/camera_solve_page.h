@@ -31,11 +31,7 @@ class CameraSolvePage : public QWizardPage {
   Task* task() const { return task_.get(); }
   QString statusText() const;
 
-  QCheckBox* fixAspectBox() const { return fix_aspect_; }
-  QCheckBox* zeroTangentBox() const { return zero_tangent_; }
   QCheckBox* k3Box() const { return k3_; }
-  QCheckBox* crossValidateBox() const { return cross_validate_; }
-  QCheckBox* excludeOutliersBox() const { return exclude_outliers_; }
 
  public slots:
   void solve();

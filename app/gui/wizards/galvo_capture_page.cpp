@@ -105,8 +105,6 @@ void GalvoCapturePage::cleanupPage() { stopLive(); }
 
 bool GalvoCapturePage::capturing() const { return capture_task_ && capture_task_->running(); }
 QString GalvoCapturePage::statusText() const { return status_->text(); }
-bool GalvoCapturePage::laserPreview() const { return preview_->isChecked(); }
-
 bool GalvoCapturePage::isComplete() const {
   return poses_.size() >= 2 && !capturing() && !presenter_.moving();
 }

@@ -44,7 +44,6 @@ class GalvoCapturePage : public QWizardPage {
   bool capturing() const;
   QString statusText() const;
   widgets::LiveView* liveView() const { return live_; }
-  bool laserPreview() const;
 
  public slots:
   void capturePose();

@@ -29,8 +29,6 @@ class GalvoResultsPage : public QWizardPage {
   QString saveStatus() const;
   QTabWidget* tabs() const { return tabs_; }
   widgets::SceneView* sceneView() const { return scene_; }
-  widgets::PlotWidget* rmsPlot() const { return rms_plot_; }
-  widgets::PlotWidget* phiPlot() const { return phi_plot_; }
 
  public slots:
   // Copies the galvo section (and the camera it was solved with) into the workbench's

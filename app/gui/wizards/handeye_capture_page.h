@@ -53,7 +53,6 @@ class HandEyeCapturePage : public QWizardPage {
   void setMotionConfirmed(bool confirmed) { motion_confirmed_ = confirmed; }
   void setPlanSize(int poses);
   void setLiveEnabled(bool on);
-  HandEyeLivePanel* livePanel() const { return live_; }
   HandEyeChecksPanel* checksPanel() const { return checks_panel_; }
 
  public slots:

@@ -125,9 +125,6 @@ void HandEyeChecksPanel::setChecks(const ops::HandEyeChecks& checks) {
   }
 }
 
-QString HandEyeChecksPanel::motionText() const {
-  return rotation_->text() + " / " + spread_->text() + " " + motion_->text();
-}
 QString HandEyeChecksPanel::consistencyText() const { return consistency_->text(); }
 
 }  // namespace stria::gui

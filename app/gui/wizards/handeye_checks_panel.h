@@ -22,7 +22,6 @@ class HandEyeChecksPanel : public QWidget {
   void setLastCapture(const ops::HandEyeCapture* capture);  // null: none yet
   void setChecks(const ops::HandEyeChecks& checks);
 
-  QString motionText() const;
   QString consistencyText() const;
 
  private:

@@ -46,8 +46,6 @@ void HandEyeLivePanel::start(devices::Camera* camera, const BoardSpec& board,
 void HandEyeLivePanel::stop() { feed_.stop(); }
 
 void HandEyeLivePanel::setLiveEnabled(bool on) { live_->setChecked(on); }
-bool HandEyeLivePanel::liveEnabled() const { return live_->isChecked(); }
-
 void HandEyeLivePanel::showCapture(const cv::Mat& image, const std::vector<cv::Point2f>& corners,
                                    bool found) {
   view_->setImage(image);

@@ -36,7 +36,6 @@ class HandEyeLivePanel : public QWidget {
              const std::optional<CameraModel>& model);
   void stop();
   void setLiveEnabled(bool on);
-  bool liveEnabled() const;
   // Shows a captured image with its corners (held for ~1.5 s before the live image resumes).
   void showCapture(const cv::Mat& image, const std::vector<cv::Point2f>& corners, bool found);
   widgets::LiveView* view() const { return view_; }

@@ -183,20 +183,6 @@ void HandEyeSetupPage::setMountNone() {
   mount_group_->button(int(Mount::None))->setChecked(true);
   refresh();
 }
-void HandEyeSetupPage::setMountPaperForm(const Eigen::Vector3d& t_mm) {
-  for (int i = 0; i < 3; ++i) paper_t_[i]->setValue(t_mm[i]);
-  mount_group_->button(int(Mount::PaperForm))->setChecked(true);
-  refresh();
-}
-void HandEyeSetupPage::setMountTransform(const Eigen::Vector3d& xyz_mm,
-                                         const Eigen::Vector3d& abc_deg) {
-  for (int i = 0; i < 3; ++i) {
-    xyz_[i]->setValue(xyz_mm[i]);
-    abc_[i]->setValue(abc_deg[i]);
-  }
-  mount_group_->button(int(Mount::Transform))->setChecked(true);
-  refresh();
-}
 void HandEyeSetupPage::setMountFile(const fs::path& file) {
   mount_file_->setText(QString::fromStdString(file.string()));
   mount_group_->button(int(Mount::File))->setChecked(true);

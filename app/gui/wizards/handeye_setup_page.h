@@ -36,8 +36,6 @@ class HandEyeSetupPage : public QWizardPage {
   void setSetup(handeye::Setup setup);
   void setSessionDir(const std::filesystem::path& dir);
   void setMountNone();
-  void setMountPaperForm(const Eigen::Vector3d& t_mm);
-  void setMountTransform(const Eigen::Vector3d& xyz_mm, const Eigen::Vector3d& abc_deg);
   void setMountFile(const std::filesystem::path& file);
   Mount mount() const;
   QString statusText() const;
