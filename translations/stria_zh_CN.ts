@@ -206,7 +206,7 @@
         <translation>从会话继续</translation>
     </message>
     <message>
-        <location line="+84"/>
+        <location line="+82"/>
         <source>%1: printed plate %2 × %3 mm</source>
         <translation>%1：打印板面 %2 × %3 mm</translation>
     </message>
@@ -413,7 +413,7 @@
         <translation>未连接相机：可以对磁盘上的视图求解。</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+54"/>
         <source>Board not found</source>
         <translation>未找到标定板</translation>
     </message>
@@ -893,7 +893,7 @@ Allow robot motion for this wizard?</source>
 <context>
     <name>stria::gui::DeviceSettingsDialog</name>
     <message>
-        <location filename="../app/gui/device_settings_dialog.cpp" line="+128"/>
+        <location filename="../app/gui/device_settings_dialog.cpp" line="+130"/>
         <source>The remembered devices did not open (%1); using the virtual rig. File &gt; Device settings... chooses others.</source>
         <translation>记住的设备无法打开（%1）；改用虚拟装置。可在“文件 &gt; 设备设置...”中选择其他设备。</translation>
     </message>
@@ -914,34 +914,34 @@ Allow robot motion for this wizard?</source>
     </message>
     <message>
         <location line="+17"/>
-        <location line="+121"/>
+        <location line="+131"/>
         <source>Camera</source>
         <translation>相机</translation>
     </message>
     <message>
-        <location line="-117"/>
+        <location line="-127"/>
         <source>OK: %1, %2 x %3</source>
         <translation>正常：%1，%2 x %3</translation>
     </message>
     <message>
         <location line="+6"/>
-        <location line="+201"/>
+        <location line="+211"/>
         <source>Galvo + laser</source>
         <translation>振镜 + 激光器</translation>
     </message>
     <message>
-        <location line="-197"/>
+        <location line="-207"/>
         <source>OK: %1, range %2 .. %3 V</source>
         <translation>正常：%1，范围 %2 .. %3 V</translation>
     </message>
     <message>
         <location line="+6"/>
-        <location line="+261"/>
+        <location line="+271"/>
         <source>Robot</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <location line="-257"/>
+        <location line="-267"/>
         <source>OK: %1, %2</source>
         <translation>正常：%1，%2</translation>
     </message>
@@ -971,7 +971,27 @@ Allow robot motion for this wizard?</source>
         <translation>恢复为虚拟装置</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+2"/>
+        <source>Save...</source>
+        <translation>保存...</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Writes these devices (ids, robot model, speed limits) to a devices file, the one &apos;stria capture --devices FILE&apos; reads.</source>
+        <translation>将这些设备（设备标识、机器人型号、速度限制）写入设备文件，即 &apos;stria capture --devices FILE&apos; 读取的文件。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Load...</source>
+        <translation>加载...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Fills the form from a devices file; OK then opens the devices.</source>
+        <translation>从设备文件填写表单；随后点击“确定”打开这些设备。</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <location line="+561"/>
         <source>In use: %1</source>
         <translation>正在使用：%1</translation>
@@ -1327,7 +1347,47 @@ Allow robot motion for this wizard?</source>
         <translation>正在打开设备...</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+26"/>
+        <source>Devices files (*.yaml *.yml);;All files (*)</source>
+        <translation>设备文件 (*.yaml *.yml);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save the devices</source>
+        <translation>保存设备</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Load devices</source>
+        <translation>加载设备</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>The devices were not saved to &apos;%1&apos;: %2</source>
+        <translation>设备未保存到 &apos;%1&apos;：%2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Saved the devices to &apos;%1&apos;.</source>
+        <translation>设备已保存到 &apos;%1&apos;。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Devices saved to &apos;%1&apos;</source>
+        <translation>设备已保存到 &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>The devices file &apos;%1&apos; was not loaded: %2</source>
+        <translation>设备文件 &apos;%1&apos; 未加载：%2</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Loaded the devices from &apos;%1&apos;; OK opens them.</source>
+        <translation>已从 &apos;%1&apos; 加载设备；点击“确定”打开它们。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Device settings saved: %1</source>
         <translation>设备设置已保存：%1</translation>
     </message>
@@ -1539,7 +1599,7 @@ The robot moves at reduced speed (at most %2 mm/s). Keep the cell clear. Stop: t
 <context>
     <name>stria::gui::GalvoBoardPresenter</name>
     <message>
-        <location filename="../app/gui/wizards/galvo_board_presenter.cpp" line="+58"/>
+        <location filename="../app/gui/wizards/galvo_board_presenter.cpp" line="+32"/>
         <source>Presenting the board needs the virtual rig; place the board by hand.</source>
         <translation>展示标定板需要虚拟装置；请手动放置标定板。</translation>
     </message>
@@ -1663,7 +1723,7 @@ Move now?</source>
         <translation>振镜向导实时画面：%1</translation>
     </message>
     <message>
-        <location line="+74"/>
+        <location line="+72"/>
         <source>Laser preview: %1</source>
         <translation>激光预览：%1</translation>
     </message>
@@ -3320,7 +3380,7 @@ Move the robot?</source>
     </message>
     <message>
         <location line="-4"/>
-        <location line="+69"/>
+        <location line="+55"/>
         <source>Session folder</source>
         <translation>会话文件夹</translation>
     </message>
@@ -4301,13 +4361,13 @@ Move the robot?</source>
     </message>
     <message>
         <location line="+50"/>
-        <location line="+380"/>
+        <location line="+377"/>
         <location line="+14"/>
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location line="-382"/>
+        <location line="-379"/>
         <source>STOP</source>
         <translation>停止</translation>
     </message>
@@ -4458,7 +4518,7 @@ Move the robot?</source>
         <translation>已拒绝：没有关节 A%1</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>Jog A%1 by %2 deg</source>
         <translation>点动 A%1 %2°</translation>
     </message>
@@ -4468,7 +4528,7 @@ Move the robot?</source>
         <translation>已拒绝：没有笛卡尔轴 %1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+10"/>
         <source>Jog %1 by %2 %3 (%4 frame)</source>
         <translation>点动 %1 %2 %3（%4坐标系）</translation>
     </message>
@@ -4550,7 +4610,7 @@ Keep clear of the robot. STOP or Esc stops it.</source>
         <translation>已拒绝：确认对话框打开期间机器人发生了移动；请重新规划</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+6"/>
         <source>Moving to the target: flange %1</source>
         <translation>正在移动到目标：法兰 %1</translation>
     </message>
@@ -4591,7 +4651,7 @@ Keep clear of the robot. STOP or Esc stops it.</source>
         <translation>无</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+13"/>
         <source>%1%2
 TCP offset (%3, %4, %5) mm, turned %6 deg</source>
         <translation>%1%2
@@ -5080,7 +5140,7 @@ In base: %1, %2, %3 mm</source>
         <translation>加载示教的目标</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+27"/>
         <location line="+6"/>
         <source>Teach: %1</source>
         <translation>示教：%1</translation>
@@ -5217,7 +5277,7 @@ In base: %1, %2, %3 mm</source>
 <context>
     <name>stria::widgets::LiveView</name>
     <message>
-        <location filename="../widgets/live_view.cpp" line="+286"/>
+        <location filename="../widgets/live_view.cpp" line="+280"/>
         <source>R %1 G %2 B %3</source>
         <translation>R %1 G %2 B %3</translation>
     </message>
@@ -5260,7 +5320,7 @@ In base: %1, %2, %3 mm</source>
         <translation>离群值</translation>
     </message>
     <message>
-        <location line="+177"/>
+        <location line="+171"/>
         <source>[%1]</source>
         <translation>[%1]</translation>
     </message>
@@ -5305,7 +5365,7 @@ In base: %1, %2, %3 mm</source>
 <context>
     <name>stria::widgets::SceneView</name>
     <message>
-        <location filename="../widgets/scene_view.cpp" line="+567"/>
+        <location filename="../widgets/scene_view.cpp" line="+559"/>
         <source>Intensity (DN)</source>
         <translation>强度 (DN)</translation>
     </message>

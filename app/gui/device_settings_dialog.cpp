@@ -4,6 +4,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFormLayout>
@@ -21,6 +22,7 @@
 
 #include "app/gui/task.h"
 #include "core/devices/camera_factory.h"
+#include "core/devices/device_config_file.h"
 #include "core/io/robot_model_file.h"
 
 namespace stria::gui {
@@ -238,6 +240,16 @@ DeviceSettingsDialog::DeviceSettingsDialog(Workbench& workbench, QWidget* parent
   test_->setToolTip(tr("Opens each device, reports what answered, and closes it again."));
   reset_ = buttons->addButton(tr("Reset to virtual rig"), QDialogButtonBox::ResetRole);
   reset_->setObjectName("resetToVirtualRig");
+  save_ = buttons->addButton(tr("Save..."), QDialogButtonBox::ActionRole);
+  save_->setObjectName("saveDevicesFile");
+  save_->setToolTip(
+      tr("Writes these devices (ids, robot model, speed limits) to a devices file, the one "
+         "'stria capture --devices FILE' reads."));
+  load_ = buttons->addButton(tr("Load..."), QDialogButtonBox::ActionRole);
+  load_->setObjectName("loadDevicesFile");
+  load_->setToolTip(tr("Fills the form from a devices file; OK then opens the devices."));
+  connect(save_, &QPushButton::clicked, this, [this] { chooseDevicesFile(true); });
+  connect(load_, &QPushButton::clicked, this, [this] { chooseDevicesFile(false); });
   connect(buttons, &QDialogButtonBox::accepted, this, &DeviceSettingsDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &DeviceSettingsDialog::reject);
   connect(test_, &QPushButton::clicked, this, &DeviceSettingsDialog::testConnection);
@@ -710,7 +722,7 @@ sim::Rig DeviceSettingsDialog::rig() const {
 
 void DeviceSettingsDialog::setBusy(bool busy, const QString& what) {
   busy_ = busy;
-  for (QWidget* w : std::initializer_list<QWidget*>{test_, reset_, ok_, find_})
+  for (QWidget* w : std::initializer_list<QWidget*>{test_, reset_, ok_, find_, save_, load_})
     w->setEnabled(!busy);
   if (busy) {
     showStatus(what.toHtmlEscaped(), false);
@@ -861,6 +873,71 @@ void DeviceSettingsDialog::accept() {
         applied(c);
         QDialog::accept();
       });
+}
+
+namespace {
+// The devices file reader's and writer's "FILE: what" without "FILE: " (the message names it).
+QString withoutFile(const std::string& what, const QString& file) {
+  const QString text = q(what), prefix = file + ": ";
+  return text.startsWith(prefix) ? text.mid(prefix.size()) : text;
+}
+}  // namespace
+
+void DeviceSettingsDialog::chooseDevicesFile(bool save) {
+  if (busy_) return;
+  QSettings settings;
+  const QString last =
+      settings.value("deviceSettings/lastFile", QDir::home().filePath("devices.yaml")).toString();
+  const QString filter = tr("Devices files (*.yaml *.yml);;All files (*)");
+  const QString file =
+      save ? QFileDialog::getSaveFileName(this, tr("Save the devices"), last, filter)
+           : QFileDialog::getOpenFileName(this, tr("Load devices"), last, filter);
+  if (file.isEmpty()) return;
+  settings.setValue("deviceSettings/lastFile", file);
+  if (save)
+    saveDevicesFile(file);
+  else
+    loadDevicesFile(file);
+}
+
+bool DeviceSettingsDialog::saveDevicesFile(const QString& file) {
+  if (busy_) return false;
+  try {
+    devices::writeDeviceConfig(file.toStdString(), config());
+  } catch (const std::exception& e) {
+    showStatus(tr("The devices were not saved to '%1': %2")
+                   .arg(file, withoutFile(e.what(), file))
+                   .toHtmlEscaped(),
+               true);
+    return false;
+  }
+  showStatus(tr("Saved the devices to '%1'.").arg(file).toHtmlEscaped(), false);
+  workbench_.log(LogLevel::Info, tr("Devices saved to '%1'").arg(file));
+  return true;
+}
+
+bool DeviceSettingsDialog::loadDevicesFile(const QString& file) {
+  if (busy_) return false;
+  devices::DeviceConfig loaded;
+  try {
+    loaded = devices::readDeviceConfig(file.toStdString());
+  } catch (const std::exception& e) {
+    showStatus(tr("The devices file '%1' was not loaded: %2")
+                   .arg(file, withoutFile(e.what(), file))
+                   .toHtmlEscaped(),
+               true);
+    return false;
+  }
+  // What a devices file holds replaces the form's; its other options stay.
+  devices::DeviceConfig c = config();
+  c.camera = loaded.camera;
+  c.galvo = loaded.galvo;
+  c.robot = loaded.robot;
+  c.robot_model = loaded.robot_model;
+  c.ur.speed_limits = loaded.ur.speed_limits;
+  setConfig(c);
+  showStatus(tr("Loaded the devices from '%1'; OK opens them.").arg(file).toHtmlEscaped(), false);
+  return true;
 }
 
 void DeviceSettingsDialog::applied(const devices::DeviceConfig& config) {

@@ -1,8 +1,9 @@
 #pragma once
 // Device settings: which camera, galvo/laser board and robot the workbench uses (the in-process
 // virtual rig or real backends: a devices::DeviceConfig) and their options; a connection test
-// that opens each device on a worker thread and reports per device; and the configuration
-// remembered in QSettings (group "devices") for the next start.
+// that opens each device on a worker thread and reports per device; the configuration
+// remembered in QSettings (group "devices") for the next start; and saved to / loaded from a
+// devices file (core/devices/device_config_file.h, what `stria capture --devices FILE` reads).
 #include <QDialog>
 #include <functional>
 #include <vector>
@@ -60,6 +61,12 @@ class DeviceSettingsDialog : public QDialog {
   void testConnection();     // testDevices() on a worker; results in the status area
   void resetToVirtualRig();  // uses (and remembers) the virtual rig now
   void accept() override;    // opens the devices on a worker; closes once they are in use
+  // The form's devices to a devices file (camera, galvo, robot, robot model, speed limits), and
+  // a devices file into the form (the options a devices file does not hold stay as they are;
+  // OK then opens them). False, with the error naming the file in the status area, when the
+  // file cannot be written or read or the form names no valid devices.
+  bool saveDevicesFile(const QString& file);
+  bool loadDevicesFile(const QString& file);
 
  signals:
   void testFinished(bool all_ok);
@@ -70,6 +77,7 @@ class DeviceSettingsDialog : public QDialog {
   QWidget* buildGalvo();
   QWidget* buildRobot();
   void updateVisibility();
+  void chooseDevicesFile(bool save);  // QFileDialog, then save/loadDevicesFile
   void setBusy(bool busy, const QString& what = {});
   void showStatus(const QString& html, bool error);
   void run(std::function<void()> work, std::function<void(bool, const QString&)> done);
@@ -109,7 +117,7 @@ class DeviceSettingsDialog : public QDialog {
   QDoubleSpinBox* workspace_[6];  // min x y z, max x y z
 
   QLabel* status_;
-  QPushButton *test_, *reset_, *ok_;
+  QPushButton *test_, *reset_, *ok_, *save_, *load_;
 };
 
 }  // namespace stria::gui

@@ -22,12 +22,14 @@
 #include <QStandardPaths>
 
 #include <cstdlib>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "app/gui/device_settings_dialog.h"
 #include "app/gui/devices_panel.h"
 #include "app/gui/main_window.h"
 #include "app/gui/workbench.h"
+#include "core/devices/device_config_file.h"
 #include "core/devices/galvo_laser_server.h"
 #include "core/devices/ur_controller_sim.h"
 #include "core/sim/rig.h"
@@ -283,6 +285,86 @@ TEST(DeviceSettings, FileMenuEntryOpensTheDialog) {
   ASSERT_NE(dialog, nullptr);
   EXPECT_TRUE(dialog->isVisible());
   dialog->reject();
+}
+
+// Save... writes the form's devices to a devices file (what `stria capture --devices FILE`
+// reads) and Load... fills a form from it: the ids, the robot model and the speed limits come
+// back; nothing is opened until OK.
+TEST(DeviceSettings, DevicesFileSavesAndLoadsTheForm) {
+  Fixture f;
+  DeviceSettingsDialog dialog(f.workbench);
+  f.fill(dialog);
+  auto* model = dialog.findChild<QComboBox*>("robotModel");
+  model->setCurrentIndex(model->findData("ur10e"));
+  dialog.findChild<QDoubleSpinBox*>("maxLinear")->setValue(120);
+  dialog.findChild<QDoubleSpinBox*>("maxJoint")->setValue(15);
+  const devices::DeviceConfig saved = dialog.config();
+  ASSERT_EQ(saved.robot_model, "ur10e");
+  const QString file = QString::fromStdString((f.dir / "cell.yaml").string());
+  ASSERT_TRUE(dialog.saveDevicesFile(file)) << dialog.statusText().toStdString();
+  EXPECT_NE(dialog.statusText().indexOf(file), -1) << dialog.statusText().toStdString();
+
+  const devices::DeviceConfig read = devices::readDeviceConfig(f.dir / "cell.yaml");
+  EXPECT_EQ(read.camera, "folder:" + (f.dir / "images").string());
+  EXPECT_EQ(read.galvo, f.served.galvoUrl());
+  EXPECT_EQ(read.robot, saved.robot);
+  EXPECT_EQ(read.robot_model, "ur10e");
+  EXPECT_DOUBLE_EQ(read.ur.speed_limits.max_linear_mm_s, 120);
+  EXPECT_DOUBLE_EQ(read.ur.speed_limits.max_joint_deg_s, 15);
+
+  DeviceSettingsDialog other(f.workbench);  // shows the virtual rig in use
+  ASSERT_EQ(other.config().camera, "virtual");
+  ASSERT_TRUE(other.loadDevicesFile(file)) << other.statusText().toStdString();
+  const devices::DeviceConfig loaded = other.config();
+  EXPECT_EQ(loaded.camera, saved.camera);
+  EXPECT_EQ(loaded.galvo, saved.galvo);
+  EXPECT_EQ(loaded.robot, saved.robot);
+  EXPECT_EQ(loaded.robot_model, saved.robot_model);
+  EXPECT_DOUBLE_EQ(loaded.ur.speed_limits.max_linear_mm_s, 120);
+  EXPECT_DOUBLE_EQ(loaded.ur.speed_limits.max_joint_deg_s, 15);
+  EXPECT_EQ(other.findChild<QComboBox*>("cameraBackend")->currentData().toString(), "folder");
+  EXPECT_EQ(other.findChild<QLineEdit*>("cameraFolder")->text(), f.folder());
+  EXPECT_EQ(other.findChild<QComboBox*>("galvoMode")->currentData().toString(), "tcp");
+  EXPECT_EQ(other.findChild<QSpinBox*>("galvoPort")->value(), f.served.galvo_server->port());
+  EXPECT_EQ(other.findChild<QLineEdit*>("urHost")->text(), "127.0.0.1");
+  EXPECT_EQ(other.findChild<QSpinBox*>("rtdePort")->value(), f.served.ur->rtdePort());
+  EXPECT_EQ(other.findChild<QComboBox*>("robotModel")->currentData().toString(), "ur10e");
+  EXPECT_NE(other.statusText().indexOf(file), -1);
+  EXPECT_NE(f.workbench.virtualCell(), nullptr);  // still the virtual rig: only OK opens them
+}
+
+// A devices file that is missing, not one, or cannot be written, and a form that names no valid
+// robot: the message names the file and the form stays as it was.
+TEST(DeviceSettings, DevicesFileErrorsNameTheFile) {
+  Fixture f;
+  DeviceSettingsDialog dialog(f.workbench);
+  auto path = [&](const std::string& name) {
+    return QString::fromStdString((f.dir / name).string());
+  };
+
+  const QString missing = path("missing.yaml");
+  EXPECT_FALSE(dialog.loadDevicesFile(missing));
+  EXPECT_NE(dialog.statusText().indexOf(missing), -1) << dialog.statusText().toStdString();
+
+  const QString other = path("other.yaml");
+  std::ofstream(other.toStdString()) << "%YAML:1.0\ncamera: aravis:cam\n";  // no format_version
+  EXPECT_FALSE(dialog.loadDevicesFile(other));
+  EXPECT_NE(dialog.statusText().indexOf(other), -1) << dialog.statusText().toStdString();
+  EXPECT_NE(dialog.statusText().indexOf("format_version"), -1) << dialog.statusText().toStdString();
+  EXPECT_EQ(dialog.config().camera, "virtual");  // unchanged
+
+  const QString nowhere = path("other.yaml/cell.yaml");  // under a file: cannot be written
+  EXPECT_FALSE(dialog.saveDevicesFile(nowhere));
+  EXPECT_NE(dialog.statusText().indexOf(nowhere), -1) << dialog.statusText().toStdString();
+
+  auto* robot = dialog.findChild<QComboBox*>("robotMode");
+  robot->setCurrentIndex(robot->findData("ur"));
+  dialog.findChild<QLineEdit*>("urHost")->clear();
+  const QString cell = path("cell.yaml");
+  EXPECT_FALSE(dialog.saveDevicesFile(cell));
+  EXPECT_NE(dialog.statusText().indexOf(cell), -1) << dialog.statusText().toStdString();
+  EXPECT_NE(dialog.statusText().indexOf("ur://"), -1) << dialog.statusText().toStdString();
+  EXPECT_FALSE(std::filesystem::exists(f.dir / "cell.yaml"));
 }
 
 // With STRIA_SCREENSHOT_DIR set, the dialog filled with the served devices after a connection
