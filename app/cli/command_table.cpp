@@ -312,6 +312,17 @@ const std::vector<Command>& commands() {
        "triangulation into the organized cloud on all cores. JSON: fps, width, height,\n"
        "frames, threads, valid_fraction.\n",
        runBenchScan},
+      {"bench detect", "measure board detection speed against OpenCV's classic detector",
+       "usage: stria bench detect [--images N] [--json]\n"
+       "\n"
+       "Renders N views (default 8) of a 28x17 inner-corner chessboard at 1928x1208 on the\n"
+       "virtual camera and times Stria's default detector and OpenCV's classic\n"
+       "findChessboardCorners + cornerSubPix on the same images, one image at a time (each\n"
+       "image three times, alternating, the fastest run of each counted).\n"
+       "JSON: images, seconds_per_image, reference_seconds_per_image, ratio (Stria / OpenCV),\n"
+       "found, reference_found, rms_px, reference_rms_px (against the true corners), method,\n"
+       "board, width, height.\n",
+       runBenchDetect},
       {"camera list", "list the cameras Aravis (GigE Vision, USB3 Vision) and V4L2 see",
        "usage: stria camera list [--json]\n"
        "\n"

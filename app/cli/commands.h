@@ -26,6 +26,7 @@ int runExtractStripe(Args& args);
 int runBenchStripe(Args& args);
 int runScan(Args& args);
 int runBenchScan(Args& args);
+int runBenchDetect(Args& args);
 int runExportCamera(Args& args);
 int runImportCamera(Args& args);
 int runCalibrateHandEye(Args& args);

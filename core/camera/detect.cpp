@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "core/camera/chessboard_search.h"
 #include "core/camera/circle_grid.h"
 
 namespace stria {
@@ -73,12 +74,17 @@ bool detectSB(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point
 
 // Gradient-based sub-pixel refinement. Its window comes from the corner spacing: large enough
 // to average over the corner, small enough never to reach the neighbouring corner. Run to a
-// tight tolerance so that SB and classic starting points converge to the same corner.
-void refineCorners(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f>* pts) {
+// tight tolerance (`tolerance_px`, the last step) so that SB and classic starting points
+// converge to the same corner. The large-board path stops at 1e-2 px: its corners end ~0.001 px
+// from the 1e-4 ones (rendered 28x17 boards, tests/camera/chessboard_search_test.cpp) in half
+// the iterations, which matters with hundreds of corners.
+void refineCorners(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f>* pts,
+                   double tolerance_px = 1e-4) {
   const double spacing = minNeighbourSpacing(*pts, board.cols, board.rows);
   const int half = std::max(2, std::min(11, static_cast<int>(spacing / 3)));
-  cv::cornerSubPix(gray, *pts, cv::Size(half, half), cv::Size(-1, -1),
-                   cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-4));
+  cv::cornerSubPix(
+      gray, *pts, cv::Size(half, half), cv::Size(-1, -1),
+      cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, tolerance_px));
 }
 
 bool detectClassic(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f>* pts) {
@@ -121,7 +127,26 @@ Detection detectBoard(const cv::Mat& image, const BoardSpec& board, ChessboardDe
   Detection d;
   std::vector<cv::Point2f> pts;
   if (board.type == BoardType::Chessboard) {
-    if (detector != ChessboardDetector::Classic && detectSB(gray, board, &pts)) {
+    const ChessboardSearchPlan plan = planChessboardSearch(board, gray.size());
+    if (detector == ChessboardDetector::Auto && plan.classic_first) {
+      // Dense board or huge image (chessboard_search.h): the classic search on a reduced image
+      // refined at full resolution, then at full resolution, and only then SB.
+      if (findChessboardReduced(gray, board, plan.scale, &pts)) {
+        refineCorners(gray, board, &pts, 1e-2);
+        d.method = "classic";
+      } else {
+        pts.clear();
+        if (detectClassic(gray, board, &pts)) {
+          d.method = "classic";
+        } else {
+          pts.clear();
+          if (detectSB(gray, board, &pts)) {
+            refineCorners(gray, board, &pts);
+            d.method = "sb+subpix";
+          }
+        }
+      }
+    } else if (detector != ChessboardDetector::Classic && detectSB(gray, board, &pts)) {
       d.method = "sb";
       // SB finds boards the classic detector misses, but its own corner estimate is biased by
       // up to ~0.3 px on large or tilted squares (measured on the virtual rig and on

@@ -9,7 +9,9 @@
 namespace stria {
 
 enum class ChessboardDetector {
-  Auto,         // cv::findChessboardCornersSB + cornerSubPix; Classic when SB finds nothing
+  Auto,         // cv::findChessboardCornersSB + cornerSubPix; Classic when SB finds nothing.
+                // Dense boards (>= 150 corners) and >= 4 Mpx images: Classic first, searched on
+                // a reduced image and refined at full resolution; SB last (chessboard_search.h)
   SectorBased,  // only cv::findChessboardCornersSB (NORMALIZE_IMAGE | EXHAUSTIVE | ACCURACY)
   Classic,      // only cv::findChessboardCorners (ADAPTIVE_THRESH | NORMALIZE_IMAGE) + cornerSubPix
 };
