@@ -68,7 +68,9 @@ bool gridFromPoints(const std::vector<cv::Point2f>& pts, const BoardSpec& board,
 bool acceptGrid(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f> grid,
                 bool trusted, std::vector<cv::Point2f>* centres) {
   const CircleRefinement r = refineCircleCentres(gray, board, &grid);
-  if (!trusted && r.refined < static_cast<int>(std::ceil(0.8 * board.pointCount()))) return false;
+  if (!trusted && (r.refined < static_cast<int>(std::ceil(0.8 * board.pointCount())) ||
+                   !circleGridConsistent(board, grid)))
+    return false;
   *centres = std::move(grid);
   return true;
 }
@@ -151,6 +153,45 @@ CircleBlobLimits circleBlobLimits(const BoardSpec& board, cv::Size image) {
   lim.min_area = 9;  // ~3.4 px across: smaller circles carry no usable centre
   lim.max_area = static_cast<float>(M_PI / 4 * d_max_px * d_max_px);
   return lim;
+}
+
+bool circleGridConsistent(const BoardSpec& board, const std::vector<cv::Point2f>& centres) {
+  const auto obj = board.objectPoints();
+  const size_t n = obj.size();
+  if (centres.size() != n || n < 5) return false;
+  double d_min = std::numeric_limits<double>::infinity();
+  for (size_t a = 0; a < n; ++a)
+    for (size_t b = a + 1; b < n; ++b)
+      d_min = std::min<double>(d_min, std::hypot(obj[a].x - obj[b].x, obj[a].y - obj[b].y));
+  for (size_t k = 0; k < n; ++k) {
+    std::vector<cv::Point2f> src, dst;
+    for (size_t m = 0; m < n; ++m) {
+      const double d = std::hypot(obj[m].x - obj[k].x, obj[m].y - obj[k].y);
+      if (m != k && d <= 2.01 * d_min) {
+        src.emplace_back(obj[m].x, obj[m].y);
+        dst.push_back(centres[m]);
+      }
+    }
+    if (src.size() < 5) {  // a small grid: all the others
+      src.clear();
+      dst.clear();
+      for (size_t m = 0; m < n; ++m)
+        if (m != k) {
+          src.emplace_back(obj[m].x, obj[m].y);
+          dst.push_back(centres[m]);
+        }
+    }
+    const cv::Mat Hm = cv::findHomography(src, dst, 0);
+    if (Hm.empty()) return false;
+    std::vector<cv::Point2f> in = {cv::Point2f(obj[k].x, obj[k].y)}, out;
+    std::vector<cv::Point2f> step = {cv::Point2f(obj[k].x + static_cast<float>(d_min), obj[k].y)};
+    cv::perspectiveTransform(in, out, Hm);
+    std::vector<cv::Point2f> out_step;
+    cv::perspectiveTransform(step, out_step, Hm);
+    const double spacing_px = cv::norm(out_step[0] - out[0]);
+    if (!(cv::norm(out[0] - centres[k]) <= 0.2 * spacing_px)) return false;
+  }
+  return true;
 }
 
 bool findCircleGrid(const cv::Mat& gray, const BoardSpec& board,

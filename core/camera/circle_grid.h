@@ -16,12 +16,19 @@ struct CircleBlobLimits {
 };
 CircleBlobLimits circleBlobLimits(const BoardSpec& board, cv::Size image);
 
+// True when every centre lies where the homography of its grid neighbours (within two
+// nearest-neighbour spacings, itself left out) puts it, within a fifth of the local spacing:
+// a grid search that numbered the blobs wrongly, or took a clutter blob for a circle, fails
+// this; lens distortion does not (the neighbourhoods are local).
+bool circleGridConsistent(const BoardSpec& board, const std::vector<cv::Point2f>& centres);
+
 // Finds the circles of `board` (Circles or AsymmetricCircles) in `gray` (CV_8UC1), in
 // objectPoints() order (as cv::findCirclesGrid orders them), centres refined by
 // refineCircleCentres(). Two candidate sets are tried in turn: blobs filtered by
 // circleBlobLimits(), grouped by size; then the blobs of OpenCV's default SimpleBlobDetector
 // (what cv::findCirclesGrid uses), so every grid OpenCV's plain pipeline finds is found.
-// A grid whose circles mostly fail the edge fit is rejected as a false match.
+// A grid whose circles mostly fail the edge fit, or that is not circleGridConsistent(), is
+// rejected as a false match (not OpenCV's own: what it finds is kept).
 bool findCircleGrid(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f>* centres);
 
 }  // namespace stria

@@ -148,6 +148,30 @@ TEST(CircleCentres, PerspectiveBiasIsCorrected) {
   EXPECT_EQ(few[0], cv::Point2f(5, 5));
 }
 
+TEST(CircleGrid, ConsistencyCatchesMisnumberedGridsNotDistortion) {
+  const BoardSpec board = BoardSpec::parse("circles:7x7:37.5");
+  RealLikeView v;
+  v.tilt_x = 0.5;
+  v.roll = 0.3;
+  const test::RealLikeImage r = test::renderRealLike(board, 13.0, cv::Size(1920, 1080), 1500, v, 3);
+  EXPECT_TRUE(circleGridConsistent(board, r.truth));
+  // Strong barrel distortion about the image centre (~9 px at the grid's corners) is fine.
+  std::vector<cv::Point2f> barrel = r.truth;
+  for (auto& p : barrel) {
+    const cv::Point2f c(959.5f, 539.5f), d = p - c;
+    p = c + d * static_cast<float>(1 - 0.15 * d.dot(d) / (960.0 * 960.0));
+  }
+  EXPECT_TRUE(circleGridConsistent(board, barrel));
+  // Two circles swapped, or one replaced by a blob half a spacing away: not a grid.
+  std::vector<cv::Point2f> swapped = r.truth;
+  std::swap(swapped[10], swapped[11]);
+  EXPECT_FALSE(circleGridConsistent(board, swapped));
+  std::vector<cv::Point2f> moved = r.truth;
+  moved[24] += 0.5f * (r.truth[25] - r.truth[24]);
+  EXPECT_FALSE(circleGridConsistent(board, moved));
+  EXPECT_FALSE(circleGridConsistent(board, std::vector<cv::Point2f>(3)));
+}
+
 TEST(CircleGrid, BlobLimitsFollowTheGridAndTheImage) {
   const cv::Size hd(1920, 1080);
   const CircleBlobLimits big = circleBlobLimits(BoardSpec::parse("circles:4x3:100"), hd);
