@@ -40,9 +40,16 @@ target_sources(stria_io PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_r
 # The virtual rig; its virtual cell implements the device interfaces and serves them over the
 # real protocols, so sim sits above devices (which never includes sim).
 stria_module(sim DEPS stria_devices stria_camera stria_robot stria_stripe stria_geometry stria_io opencv_imgcodecs)
-# The shipped rig files are compiled into stria_sim so `stria demo` works from anywhere.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/resources/rigs/paper.yaml")
-file(READ "${CMAKE_SOURCE_DIR}/resources/rigs/paper.yaml" STRIA_PAPER_RIG_YAML)
+# The shipped rig files (resources/rigs/*.yaml) are compiled into stria_sim so `stria demo` and
+# `--rig NAME` work from anywhere.
+file(GLOB STRIA_RIG_FILES CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/resources/rigs/*.yaml")
+set(STRIA_BUILTIN_RIGS "")
+foreach(rig_file IN LISTS STRIA_RIG_FILES)
+  get_filename_component(rig_name "${rig_file}" NAME_WE)
+  file(READ "${rig_file}" rig_yaml)
+  string(APPEND STRIA_BUILTIN_RIGS "      {\"${rig_name}\", R\"STRIA_RIG_YAML(${rig_yaml})STRIA_RIG_YAML\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${rig_file}")
+endforeach()
 configure_file(sim/builtin_rigs.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_rigs.cpp" @ONLY)
 target_sources(stria_sim PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_rigs.cpp")
 

@@ -11,7 +11,7 @@ namespace stria::cli {
 
 sim::Rig rigOption(Args& args) {
   const auto path = args.value("--rig");
-  return path ? sim::loadRig(*path) : sim::builtinPaperRig();
+  return path ? sim::loadRigByName(*path) : sim::builtinPaperRig();
 }
 
 Progress terminalProgress(bool quiet) {

@@ -27,9 +27,21 @@ int runSimulate(Args& args) {
                {"galvo_images", r.galvo_images},
                {"handeye_poses", r.handeye_poses},
                {"scan_frames", r.scan_frames},
+               {"galvo_voltage_range", {r.galvo_from_volts, r.galvo_to_volts}},
+               {"galvo_uncovered", r.galvo_uncovered},
+               {"laser_images", r.laser_images},
+               {"plates", r.plates},
+               {"fixed_laser", !o.rig.has_galvo},
                {"seconds", r.seconds},
                {"rig", o.rig.name},
                {"seed", o.seed}});
+  } else if (!o.rig.has_galvo) {
+    std::printf(
+        "wrote session %s from rig '%s' (seed %llu, a fixed line laser) in %.1f s:\n  %d camera "
+        "views, %d laser images (%d board poses, laser off and on), %d hand-eye poses, %d "
+        "plates under the line (scan/plate_NNN)\n",
+        r.session_dir.c_str(), o.rig.name.c_str(), static_cast<unsigned long long>(o.seed),
+        r.seconds, r.camera_views, r.laser_images, o.galvo_poses, r.handeye_poses, r.plates);
   } else {
     std::printf(
         "wrote session %s from rig '%s' (seed %llu) in %.1f s:\n  %d camera views, %d galvo "
@@ -37,6 +49,11 @@ int runSimulate(Args& args) {
         r.session_dir.c_str(), o.rig.name.c_str(), static_cast<unsigned long long>(o.seed),
         r.seconds, r.camera_views, r.galvo_images, o.galvo_poses, o.galvo_voltages, r.handeye_poses,
         r.scan_frames);
+    if (r.galvo_images > 0)
+      std::printf("  galvo voltages over %+.3f to %+.3f V%s%s\n", r.galvo_from_volts,
+                  r.galvo_to_volts,
+                  r.galvo_uncovered.empty() ? "" : "; fewer than two boards' patterns at ",
+                  r.galvo_uncovered.c_str());
   }
   return 0;
 }

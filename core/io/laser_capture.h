@@ -10,6 +10,7 @@
 namespace stria {
 
 inline constexpr const char* kGalvoDir = "galvo";
+inline constexpr const char* kLaserDir = "laser";  // a fixed line laser's set (no galvo)
 inline constexpr const char* kScanDir = "scan";
 inline constexpr const char* kGalvoIndexFile = "capture.yaml";
 inline constexpr const char* kScanIndexFile = "scan.yaml";

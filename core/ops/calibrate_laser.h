@@ -21,12 +21,11 @@
 
 #include "core/geometry/fit.h"
 #include "core/geometry/progress.h"
+#include "core/io/laser_capture.h"
 #include "core/stripe/laser_channel.h"
 #include "core/stripe/stripe.h"
 
 namespace stria::ops {
-
-inline constexpr const char* kLaserDir = "laser";
 
 struct CalibrateLaserOptions {
   std::filesystem::path calib;    // calibration file with a camera section

@@ -6,6 +6,7 @@
 #include "core/io/calibration_file.h"
 #include "core/io/session.h"
 #include "core/sim/capture.h"
+#include "core/sim/fixed_laser_capture.h"
 #include "core/sim/ground_truth.h"
 #include "core/sim/renderer.h"
 #include "core/sim/robot_sim.h"
@@ -63,7 +64,7 @@ SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
   truth.T_flange_board = rig.robot.T_flange_board;
   truth.T_flange_tool = rig.robot.T_flange_tool;
   truth.T_tool_board = rig.robot.T_tool_board;
-  truth.T_cam_galvo = rig.galvo.T_cam_galvo;
+  if (rig.has_galvo) truth.T_cam_galvo = rig.galvo.T_cam_galvo;
 
   reportProgress(progress, 0.0, "preparing the virtual camera");
   const sim::Renderer renderer(rig.camera);
@@ -80,12 +81,22 @@ SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
     sim::captureCameraViews(ctx, o.camera_views, scaledProgress(progress, 0, w_cam / total));
     r.camera_views = o.camera_views;
   }
-  if (o.galvo_poses > 0) {
+  if (o.galvo_poses > 0 && !rig.has_galvo) {
+    // A fixed line laser: its plane's set (laser/) instead of the galvo's, one laser image each.
+    sim::LaserCapturePlan plan;
+    plan.poses = o.galvo_poses;
+    sim::captureLaserSet(ctx, plan,
+                         scaledProgress(progress, w_cam / total, (w_cam + w_galvo) / total));
+    r.laser_images = o.galvo_poses * 2;
+  } else if (o.galvo_poses > 0) {
     sim::GalvoCapturePlan plan;
     plan.poses = o.galvo_poses;
     plan.voltages = o.galvo_voltages;
-    sim::captureGalvoSet(ctx, plan,
-                         scaledProgress(progress, w_cam / total, (w_cam + w_galvo) / total));
+    const sim::GalvoSetCoverage coverage = sim::captureGalvoSet(
+        ctx, plan, scaledProgress(progress, w_cam / total, (w_cam + w_galvo) / total));
+    r.galvo_from_volts = coverage.from_volts;
+    r.galvo_to_volts = coverage.to_volts;
+    r.galvo_uncovered = coverage.uncovered;
     r.galvo_images = o.galvo_poses * (o.galvo_voltages + 1);
   }
   if (o.handeye_poses > 0) {
@@ -96,7 +107,12 @@ SimulateResult simulate(const SimulateOptions& o, const Progress& progress) {
         scaledProgress(progress, (w_cam + w_galvo) / total, (w_cam + w_galvo + w_he) / total));
     r.handeye_poses = o.handeye_poses;
   }
-  if (o.scan_steps > 0) {
+  if (o.scan_steps > 0 && !rig.has_galvo) {
+    // A fixed laser sweeps nothing: plain plates at three depths under the line instead.
+    sim::PlateCapturePlan plan;
+    sim::capturePlates(ctx, plan, scaledProgress(progress, (w_cam + w_galvo + w_he) / total, 1.0));
+    r.plates = plan.plates;
+  } else if (o.scan_steps > 0) {
     sim::ScanPlan plan;
     plan.from_volts = rig.galvo.voltage_min;
     plan.to_volts = rig.galvo.voltage_max;

@@ -20,9 +20,11 @@ namespace stria::sim {
 namespace fs = std::filesystem;
 
 using capture_steps::boardPlaceable;
+using capture_steps::BoardRegion;
 using capture_steps::holdBoard;
 using capture_steps::saveTruth;
 using capture_steps::sceneWithBoard;
+using capture_steps::stripeLengthOnBoard;
 using capture_steps::writeFlangePose;
 
 void captureCameraViews(CaptureContext& ctx, int views, const Progress& progress) {
@@ -57,23 +59,6 @@ void captureCameraViews(CaptureContext& ctx, int views, const Progress& progress
 }
 
 namespace {
-
-// Length (mm) of the laser line on the board's printed pattern.
-double stripeLengthOnBoard(const Rig& rig, const Pose& T_cam_board, const LaserSheet& sheet) {
-  const std::vector<Eigen::Vector3d> outline = boardOutline(rig.board);
-  // The sheet in board coordinates: n.p + d = 0 with p = (x, y, 0).
-  const Eigen::Vector3d n = T_cam_board.linear().transpose() * sheet.normal;
-  const double d = sheet.normal.dot(T_cam_board.translation()) + sheet.d;
-  std::vector<Eigen::Vector2d> crossings;
-  for (size_t i = 0; i < outline.size(); ++i) {
-    const Eigen::Vector3d a = outline[i], b = outline[(i + 1) % outline.size()];
-    const double fa = n.dot(a) + d, fb = n.dot(b) + d;
-    if ((fa < 0) == (fb < 0)) continue;
-    const Eigen::Vector3d p = a + (b - a) * (fa / (fa - fb));
-    crossings.emplace_back(p.x(), p.y());
-  }
-  return crossings.size() == 2 ? (crossings[0] - crossings[1]).norm() : 0.0;
-}
 
 // Plans the galvo set's board poses: alternately near the left and right of the field, far and
 // near, each fully visible, above the table and reachable.
@@ -124,7 +109,8 @@ std::pair<double, double> coveredVoltages(const Rig& rig, const std::vector<Pose
         rig.galvo.voltage_min + (rig.galvo.voltage_max - rig.galvo.voltage_min) * i / steps;
     const LaserSheet sheet = laserSheetAtAngle(rig, mirrorAngle(rig.galvo, u));
     int hits = 0;
-    for (const auto& T : boards) hits += stripeLengthOnBoard(rig, T, sheet) >= min_length ? 1 : 0;
+    for (const auto& T : boards)
+      hits += stripeLengthOnBoard(rig, T, sheet, BoardRegion::Outline) >= min_length ? 1 : 0;
     if (hits >= 2 && !in) {
       in = true;
       lo = u;
@@ -146,7 +132,29 @@ std::pair<double, double> coveredVoltages(const Rig& rig, const std::vector<Pose
 
 }  // namespace
 
-void captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan, const Progress& progress) {
+// The planned voltages whose stripe crosses the pattern (where calibration measures) of fewer
+// than two boards over at least a quarter of its short side: the calibration will likely skip
+// them. Names them, e.g. "-5.000 V (1 board), +3.600 V (0 boards)"; empty when none.
+std::string voltagesWithoutTwoPatterns(const Rig& rig, const std::vector<Pose>& boards,
+                                       const std::vector<double>& voltages) {
+  const double min_length =
+      0.25 * (std::min(rig.board.spec.cols, rig.board.spec.rows) - 1) * rig.board.spec.spacing_mm;
+  std::string out;
+  char buf[64];
+  for (double u : voltages) {
+    const LaserSheet sheet = laserSheetAtAngle(rig, mirrorAngle(rig.galvo, u));
+    int hits = 0;
+    for (const auto& T : boards)
+      hits += stripeLengthOnBoard(rig, T, sheet, BoardRegion::Pattern) >= min_length ? 1 : 0;
+    if (hits >= 2) continue;
+    std::snprintf(buf, sizeof buf, "%+.3f V (%d board%s)", u, hits, hits == 1 ? "" : "s");
+    out += (out.empty() ? "" : ", ") + std::string(buf);
+  }
+  return out;
+}
+
+GalvoSetCoverage captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan,
+                                 const Progress& progress) {
   const Rig& rig = ctx.rig;
   if (plan.poses < 2 || plan.voltages < 2)
     throw std::invalid_argument("simulate: the galvo set needs >= 2 board poses and >= 2 voltages");
@@ -160,6 +168,12 @@ void captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan, const Pr
     const double u = vmin + (vmax - vmin) * i / (plan.voltages - 1);
     voltages.push_back(std::round(u * 1e4) / 1e4);
   }
+  GalvoSetCoverage coverage{vmin, vmax, voltagesWithoutTwoPatterns(rig, boards, voltages)};
+  if (!coverage.uncovered.empty())
+    reportProgress(progress, 0.0,
+                   "galvo set: the stripe crosses the pattern of fewer than two "
+                   "boards at " +
+                       coverage.uncovered);
   for (int k = 0; k < plan.poses; ++k) {
     const std::string name = viewName("pose", k);
     reportProgress(progress, static_cast<double>(k) / plan.poses, "galvo " + name);
@@ -197,6 +211,7 @@ void captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan, const Pr
     saveTruth(ctx);
   }
   reportProgress(progress, 1.0, "galvo set done");
+  return coverage;
 }
 
 void captureScan(CaptureContext& ctx, const ScanPlan& plan, const Progress& progress) {

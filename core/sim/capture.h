@@ -30,9 +30,17 @@ struct GalvoCapturePlan {
   int voltages = 11;      // evenly over the rig's voltage range
   double exposure = 0.5;  // relative; laser images are taken darker so the stripe never clips
 };
+// The voltages the galvo set spans (the widest interval in which the stripe crosses two boards),
+// and those of its voltages whose stripe crosses the pattern of fewer than two boards, which the
+// calibration will likely skip.
+struct GalvoSetCoverage {
+  double from_volts = 0, to_volts = 0;
+  std::string uncovered;  // e.g. "-5.000 V (1 board), +3.600 V (0 boards)"; empty: none
+};
 // galvo/pose_NNN/laser_off.png, U_*.png, capture.yaml, pose.yaml: for each board pose the
-// laser-off image and one laser-on image per voltage.
-void captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan, const Progress& progress);
+// laser-off image and one laser-on image per voltage, at voltages evenly over the coverage.
+GalvoSetCoverage captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan,
+                                 const Progress& progress);
 
 struct HandEyeCapturePlan {
   int poses = 20;

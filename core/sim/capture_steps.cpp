@@ -1,5 +1,6 @@
 #include "core/sim/capture_steps.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -54,6 +55,42 @@ Scene sceneWithBoard(const Rig& rig, const Pose& T_cam_board) {
   const Pose T_cam_base = rig.camera.T_base_cam.inverse();
   for (const auto& obj : rig.objects) addObjectSurfaces(obj, T_cam_base, scene);
   return scene;
+}
+
+namespace {
+// The region of the board a stripe length is measured on, in the board frame.
+std::vector<Eigen::Vector3d> boardRegion(const SimBoard& board, BoardRegion region) {
+  if (region == BoardRegion::Outline) return boardOutline(board);
+  const auto object = board.spec.objectPoints();
+  double x0 = object[0].x, y0 = object[0].y, x1 = x0, y1 = y0;
+  for (const auto& p : object) {
+    x0 = std::min<double>(x0, p.x);
+    y0 = std::min<double>(y0, p.y);
+    x1 = std::max<double>(x1, p.x);
+    y1 = std::max<double>(y1, p.y);
+  }
+  // One spacing beyond the outermost features, as the calibration's pattern mask
+  // (boardPatternMask): a chessboard's outer squares.
+  const double s = board.spec.spacing_mm;
+  return {{x0 - s, y0 - s, 0}, {x1 + s, y0 - s, 0}, {x1 + s, y1 + s, 0}, {x0 - s, y1 + s, 0}};
+}
+}  // namespace
+
+double stripeLengthOnBoard(const Rig& rig, const Pose& T_cam_board, const LaserSheet& sheet,
+                           BoardRegion region) {
+  const std::vector<Eigen::Vector3d> outline = boardRegion(rig.board, region);
+  // The sheet in board coordinates: n.p + d = 0 with p = (x, y, 0).
+  const Eigen::Vector3d n = T_cam_board.linear().transpose() * sheet.normal;
+  const double d = sheet.normal.dot(T_cam_board.translation()) + sheet.d;
+  std::vector<Eigen::Vector2d> crossings;
+  for (size_t i = 0; i < outline.size(); ++i) {
+    const Eigen::Vector3d a = outline[i], b = outline[(i + 1) % outline.size()];
+    const double fa = n.dot(a) + d, fb = n.dot(b) + d;
+    if ((fa < 0) == (fb < 0)) continue;
+    const Eigen::Vector3d p = a + (b - a) * (fa / (fa - fb));
+    crossings.emplace_back(p.x(), p.y());
+  }
+  return crossings.size() == 2 ? (crossings[0] - crossings[1]).norm() : 0.0;
 }
 
 void saveTruth(const CaptureContext& ctx) {

@@ -20,6 +20,12 @@ bool boardPlaceable(const CaptureContext& ctx, const Pose& T_cam_board);
 std::pair<RobotState, Pose> holdBoard(CaptureContext& ctx, const Pose& T_cam_board_planned,
                                       const std::string& what);
 Scene sceneWithBoard(const Rig& rig, const Pose& T_cam_board);
+// Where a stripe on the board is measured: the whole printed plate, or its pattern (one spacing
+// beyond the corners or circle centres, where calibration takes stripe points).
+enum class BoardRegion { Outline, Pattern };
+// Length (mm) of the laser line across that region of the board (0 when the sheet misses it).
+double stripeLengthOnBoard(const Rig& rig, const Pose& T_cam_board, const LaserSheet& sheet,
+                           BoardRegion region);
 void saveTruth(const CaptureContext& ctx);
 
 }  // namespace stria::sim::capture_steps

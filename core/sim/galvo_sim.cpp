@@ -10,7 +10,19 @@ double mirrorAngle(const SimGalvo& g, double voltage) {
   return (g.angle_at_zero_deg + g.deg_per_volt * voltage) * M_PI / 180.0;
 }
 
+LaserSheet fixedLaserSheet(const Rig& rig) {
+  const Pose& T = rig.laser.T_cam_laser;
+  LaserSheet s;
+  s.normal = T.linear().col(1).normalized();  // the sheet spans the laser's x (fan) and z (beam)
+  s.source = T.translation();
+  s.d = -s.normal.dot(s.source);
+  s.sigma_mm = rig.laser.sheet_sigma_mm;
+  s.power = rig.laser.power;
+  return s;
+}
+
 LaserSheet laserSheetAtAngle(const Rig& rig, double theta) {
+  if (!rig.has_galvo) return fixedLaserSheet(rig);
   const SimLaser& laser = rig.laser;
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d m(0, std::cos(theta), std::sin(theta));
@@ -31,6 +43,13 @@ LaserSheet laserSheetAtAngle(const Rig& rig, double theta) {
 }
 
 LaserSheet GalvoSim::command(double voltage) {
+  if (!rig_.has_galvo) {
+    if (voltage != 0)
+      throw std::out_of_range("galvo: the rig '" + rig_.name +
+                              "' has a fixed laser (galvo: none); only 0 V can be commanded");
+    last_angle_ = 0;
+    return fixedLaserSheet(rig_);
+  }
   const SimGalvo& g = rig_.galvo;
   if (!(voltage >= g.voltage_min && voltage <= g.voltage_max))
     throw std::out_of_range("galvo: voltage " + std::to_string(voltage) + " V outside [" +

@@ -45,17 +45,27 @@ void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& t) {
       }
       f << "]";
     }
-    f << "galvo_poses"
-      << "[";
-    for (const auto& g : t.galvo_poses) {
-      f << "{";
-      writeYamlString(f, "name", g.name);
-      f << "T_cam_board" << flat(g.T_cam_board);
-      f << "voltages" << g.voltages;
-      f << "mirror_angles_rad" << g.mirror_angles_rad;
-      f << "}";
+    for (const auto& [key, poses] :
+         {std::pair{"galvo_poses", &t.galvo_poses}, std::pair{"laser_poses", &t.laser_poses}}) {
+      if (poses->empty() && std::string(key) == "laser_poses") continue;
+      f << key << "[";
+      for (const auto& g : *poses) {
+        f << "{";
+        writeYamlString(f, "name", g.name);
+        f << "T_cam_board" << flat(g.T_cam_board);
+        f << "voltages" << g.voltages;
+        f << "mirror_angles_rad" << g.mirror_angles_rad;
+        f << "}";
+      }
+      f << "]";
     }
-    f << "]";
+    if (t.fixed_laser) {
+      const Eigen::Vector3d& n = t.laser_plane_normal;
+      f << "laser_plane"
+        << "{"
+        << "normal" << std::vector<double>{n.x(), n.y(), n.z()} << "d_mm" << t.laser_plane_d_mm
+        << "}";
+    }
     f << "scans"
       << "[";
     for (const auto& sc : t.scans) {
@@ -63,6 +73,7 @@ void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& t) {
       writeYamlString(f, "name", sc.name);
       f << "voltages" << sc.voltages;
       f << "mirror_angles_rad" << sc.mirror_angles_rad;
+      if (sc.has_plate) f << "T_cam_plate" << flat(sc.T_cam_plate);
       f << "}";
     }
     f << "]";
@@ -101,15 +112,25 @@ GroundTruth readGroundTruth(const std::filesystem::path& file) {
                         getRowMajorPose(v, "T_base_flange")});
     }
   }
-  i = 0;
-  for (const auto& node : m.raw("galvo_poses")) {
-    const YamlMap v(node, file, "galvo_poses[" + std::to_string(i++) + "]");
-    GroundTruthGalvoPose g;
-    g.name = v.getString("name");
-    g.T_cam_board = getRowMajorPose(v, "T_cam_board");
-    if (v.has("voltages")) g.voltages = v.getReals("voltages");
-    if (v.has("mirror_angles_rad")) g.mirror_angles_rad = v.getReals("mirror_angles_rad");
-    t.galvo_poses.push_back(std::move(g));
+  for (const auto& [key, poses] :
+       {std::pair{"galvo_poses", &t.galvo_poses}, std::pair{"laser_poses", &t.laser_poses}}) {
+    i = 0;
+    for (const auto& node : m.raw(key)) {
+      const YamlMap v(node, file, std::string(key) + "[" + std::to_string(i++) + "]");
+      GroundTruthGalvoPose g;
+      g.name = v.getString("name");
+      g.T_cam_board = getRowMajorPose(v, "T_cam_board");
+      if (v.has("voltages")) g.voltages = v.getReals("voltages");
+      if (v.has("mirror_angles_rad")) g.mirror_angles_rad = v.getReals("mirror_angles_rad");
+      poses->push_back(std::move(g));
+    }
+  }
+  if (m.has("laser_plane")) {
+    const YamlMap lp = m.getMap("laser_plane");
+    const auto n = lp.getReals("normal", 3);
+    t.fixed_laser = true;
+    t.laser_plane_normal = Eigen::Vector3d(n[0], n[1], n[2]);
+    t.laser_plane_d_mm = lp.getReal("d_mm");
   }
   i = 0;
   for (const auto& node : m.raw("scans")) {
@@ -118,6 +139,10 @@ GroundTruth readGroundTruth(const std::filesystem::path& file) {
     sc.name = v.getString("name");
     if (v.has("voltages")) sc.voltages = v.getReals("voltages");
     if (v.has("mirror_angles_rad")) sc.mirror_angles_rad = v.getReals("mirror_angles_rad");
+    if (v.has("T_cam_plate")) {
+      sc.has_plate = true;
+      sc.T_cam_plate = getRowMajorPose(v, "T_cam_plate");
+    }
     t.scans.push_back(std::move(sc));
   }
   return t;

@@ -28,6 +28,10 @@ struct GroundTruthScan {
   std::string name;
   std::vector<double> voltages;
   std::vector<double> mirror_angles_rad;
+  // A fixed-laser plate capture (scan/plate_NNN): the plain plate's pose; its face is the
+  // plate frame's z = 0 plane.
+  bool has_plate = false;
+  Pose T_cam_plate = Pose::Identity();
 };
 
 struct GroundTruth {
@@ -44,6 +48,12 @@ struct GroundTruth {
   std::vector<GroundTruthView> handeye_views;
   std::vector<GroundTruthGalvoPose> galvo_poses;
   std::vector<GroundTruthScan> scans;
+  // A rig without galvo: its fixed laser's plane in the camera, n . x = d_mm, and the board poses
+  // of its laser/ set (one laser image each, at 0 V).
+  bool fixed_laser = false;
+  Eigen::Vector3d laser_plane_normal = Eigen::Vector3d::UnitY();
+  double laser_plane_d_mm = 0;
+  std::vector<GroundTruthGalvoPose> laser_poses;
 };
 
 void writeGroundTruth(const std::filesystem::path& file, const GroundTruth& truth);

@@ -1,5 +1,6 @@
 #include "core/sim/rig.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <opencv2/core/persistence.hpp>
@@ -119,12 +120,22 @@ SimGalvo readGalvo(const Reader& r) {
   return g;
 }
 
-SimLaser readLaser(const Reader& r) {
+SimLaser readLaser(const Reader& r, bool has_galvo) {
   SimLaser l;
-  l.origin_galvo_mm = r.vec3("origin_galvo_mm");
-  l.direction_galvo = r.vec3("direction_galvo");
-  if (l.direction_galvo.norm() < 1e-9) r.fail("direction_galvo", "must not be zero");
-  l.direction_galvo.normalize();
+  if (has_galvo) {
+    if (r.has("T_cam_laser"))
+      r.fail("T_cam_laser",
+             "only for a fixed laser (galvo: none); a galvo's laser is placed by "
+             "origin_galvo_mm and direction_galvo");
+    l.origin_galvo_mm = r.vec3("origin_galvo_mm");
+    l.direction_galvo = r.vec3("direction_galvo");
+    if (l.direction_galvo.norm() < 1e-9) r.fail("direction_galvo", "must not be zero");
+    l.direction_galvo.normalize();
+  } else {
+    if (r.has("origin_galvo_mm") || r.has("direction_galvo"))
+      r.fail("origin_galvo_mm", "a fixed laser (galvo: none) is placed by T_cam_laser only");
+    l.T_cam_laser = r.pose("T_cam_laser");
+  }
   l.sheet_sigma_mm = r.number("sheet_sigma_mm", l.sheet_sigma_mm);
   l.power = r.number("power", l.power);
   requireRange(r, "sheet_sigma_mm", l.sheet_sigma_mm, 1e-3, 100);
@@ -278,8 +289,11 @@ Rig parseRig(const std::string& yaml, const std::string& source) {
   rig.source = source;
   rig.name = root.text("name", "unnamed");
   rig.camera = readCamera(root.child("camera"));
-  rig.galvo = readGalvo(root.child("galvo"));
-  rig.laser = readLaser(root.child("laser"));
+  // `galvo: none`: a fixed line laser, placed in the laser section.
+  const cv::FileNode galvo = fs.root()["galvo"];
+  rig.has_galvo = !(galvo.isString() && static_cast<std::string>(galvo) == "none");
+  if (rig.has_galvo) rig.galvo = readGalvo(root.child("galvo"));
+  rig.laser = readLaser(root.child("laser"), rig.has_galvo);
   rig.board = readBoard(root.child("board"));
   rig.robot = readRobot(root.child("robot"));
   const cv::FileNode objects = fs.root()["objects"];
@@ -304,7 +318,45 @@ Rig loadRig(const std::filesystem::path& path) {
   return parseRig(ss.str(), path.string());
 }
 
+namespace builtin_rigs {
+const std::vector<std::pair<std::string, std::string>>& files();  // generated
+}
+
+const std::vector<std::string>& builtinRigNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& [name, yaml] : builtin_rigs::files()) out.push_back(name);
+    return out;
+  }();
+  return names;
+}
+
+const std::string& builtinRigYaml(const std::string& name) {
+  for (const auto& [n, yaml] : builtin_rigs::files())
+    if (n == name) return yaml;
+  std::string list;
+  for (const auto& n : builtinRigNames()) list += (list.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("no built-in rig '" + name + "' (built-in: " + list + ")");
+}
+
+Rig builtinRig(const std::string& name) {
+  return parseRig(builtinRigYaml(name), "built-in " + name + " rig");
+}
+
 Rig builtinPaperRig() { return parseRig(builtinPaperRigYaml(), "built-in paper rig"); }
+
+const std::string& builtinPaperRigYaml() { return builtinRigYaml("paper"); }
+
+Rig loadRigByName(const std::string& name_or_file) {
+  if (std::filesystem::exists(name_or_file)) return loadRig(name_or_file);
+  const auto& names = builtinRigNames();
+  if (std::find(names.begin(), names.end(), name_or_file) != names.end())
+    return builtinRig(name_or_file);
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  throw std::runtime_error(name_or_file + ": no such rig file, and not a built-in rig (" + list +
+                           ")");
+}
 
 DhRobot applyDhError(const DhRobot& nominal, const std::vector<DhError>& error) {
   if (error.empty()) return nominal;

@@ -45,12 +45,14 @@ struct SimGalvo {
 };
 
 // A fan laser: emits from `origin_galvo_mm` toward the mirror along `direction_galvo`, fanned
-// along the galvo axis (x).
+// along the galvo axis (x). On a rig without galvo (a fixed line laser) it emits from the
+// origin of `T_cam_laser` along that frame's z, fanned along its x.
 struct SimLaser {
   Eigen::Vector3d origin_galvo_mm{0, 0, -60};
   Eigen::Vector3d direction_galvo{0, 0, 1};
-  double sheet_sigma_mm = 0.6;  // 1 sigma Gaussian thickness of the sheet
-  double power = 1.2;           // peak radiance on albedo 1 at normal incidence, in white units
+  Pose T_cam_laser = Pose::Identity();  // fixed laser only
+  double sheet_sigma_mm = 0.6;          // 1 sigma Gaussian thickness of the sheet
+  double power = 1.2;  // peak radiance on albedo 1 at normal incidence, in white units
 };
 
 struct SimBoard {
@@ -98,7 +100,8 @@ struct Rig {
   std::string name;
   std::string source;  // file it was read from, or "built-in"
   SimCamera camera;
-  SimGalvo galvo;
+  bool has_galvo = true;  // false: `galvo: none`, a fixed line laser (laser.T_cam_laser)
+  SimGalvo galvo;         // unused without a galvo
   SimLaser laser;
   SimBoard board;
   std::vector<SimObject> objects;
@@ -110,6 +113,12 @@ Rig parseRig(const std::string& yaml, const std::string& source);
 Rig loadRig(const std::filesystem::path& path);
 // The rig shipped as resources/rigs/paper.yaml, compiled into the program.
 Rig builtinPaperRig();
+// Every rig shipped in resources/rigs (paper, wide12, ur10e-cell, fixed-laser, ...), by file name.
+const std::vector<std::string>& builtinRigNames();
+Rig builtinRig(const std::string& name);  // std::invalid_argument listing the names
+const std::string& builtinRigYaml(const std::string& name);
+// A rig file, or a built-in rig's name when no such file exists (`--rig NAME|FILE`).
+Rig loadRigByName(const std::string& name_or_file);
 // The nominal table plus the per-joint error (degrees for the angles).
 DhRobot applyDhError(const DhRobot& nominal, const std::vector<DhError>& error);
 // A virtual robot built from a robot description: nominal = the description, truth = nominal +

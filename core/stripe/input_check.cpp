@@ -30,6 +30,8 @@ void StripeOptions::check() const {
     fail("sigma_px must be in [0.5, 10] px (got " + std::to_string(sigma_px) + ")");
   if (!finite(min_peak) || min_peak < 0)
     fail("min_peak must be >= 0 DN (got " + std::to_string(min_peak) + ")");
+  if (!finite(min_peak_sigmas) || min_peak_sigmas < 0)
+    fail("min_peak_sigmas must be >= 0 (got " + std::to_string(min_peak_sigmas) + ")");
   if (!finite(min_width_px) || min_width_px < 0)
     fail("min_width_px must be >= 0 px (got " + std::to_string(min_width_px) + ")");
   if (!finite(max_width_px) || max_width_px <= min_width_px || max_width_px > 1000)

@@ -9,6 +9,7 @@
 
 #include "core/stripe/candidates.h"
 #include "core/stripe/gravity.h"
+#include "core/stripe/image_noise.h"
 #include "core/stripe/input_check.h"
 #include "core/stripe/steger.h"
 
@@ -129,9 +130,17 @@ void scanRowsAnyDepth(const cv::Mat& img, const cv::Mat& mask, const cv::Rect& r
 
 }  // namespace
 
-StripeResult extractStripe(const cv::Mat& image, const StripeOptions& options) {
-  const cv::Rect roi = stripe_internal::checkStripeInput(image, options, "extractStripe");
+StripeResult extractStripe(const cv::Mat& image, const StripeOptions& requested) {
+  const cv::Rect roi = stripe_internal::checkStripeInput(image, requested, "extractStripe");
   StripeResult res;
+  // The threshold rises above the image's noise: 30 DN is 10+ sigma in a clean 8-bit image but
+  // about 1 sigma in a 12-bit one, where noise peaks would win every line without a stripe.
+  StripeOptions options = requested;
+  if (options.min_peak_sigmas > 0) {
+    res.noise_dn = estimateImageNoise(image, options.mask, roi);
+    options.min_peak = std::max(options.min_peak, options.min_peak_sigmas * res.noise_dn);
+  }
+  res.min_peak_used = options.min_peak;
   res.direction_used = options.direction == ScanDirection::Auto
                            ? estimateStripeDirection(image, options)
                            : options.direction;

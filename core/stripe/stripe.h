@@ -51,8 +51,11 @@ enum class ScanDirection { Rows, Cols, Auto };
 struct StripeOptions {
   StripeMethod method = StripeMethod::Steger;
   ScanDirection direction = ScanDirection::Auto;
-  double sigma_px = 2.0;      // expected stripe profile sigma; the Steger smoothing sigma
-  double min_peak = 30;       // DN above local background, in the image's own DN
+  double sigma_px = 2.0;  // expected stripe profile sigma; the Steger smoothing sigma
+  double min_peak = 30;   // DN above local background, in the image's own DN
+  // ... and at least this many noise sigmas of the image (estimateImageNoise over the ROI and
+  // mask), so a 12-bit or high-gain image's noise peaks never pass for a stripe; 0: min_peak only.
+  double min_peak_sigmas = 8;
   double min_width_px = 1.0;  // FWHM limits along the scan line
   double max_width_px = 20.0;
   cv::Rect roi;                   // empty = whole image
@@ -76,6 +79,8 @@ struct StripeResult {
   int rejected_candidates = 0;      // valid candidates that lost the per-line selection
   int border_rejected = 0;          // winners dropped because they lie at the image border
   ScanDirection direction_used = ScanDirection::Rows;
+  double noise_dn = 0;       // the image's noise estimate (0 when min_peak_sigmas is 0)
+  double min_peak_used = 0;  // max(min_peak, min_peak_sigmas * noise_dn)
 };
 
 // Throws std::invalid_argument on a bad image (empty, not CV_8UC1/CV_16UC1) or options.
