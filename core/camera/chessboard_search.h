@@ -5,8 +5,10 @@
 //
 // Why: cv::findChessboardCornersSB with EXHAUSTIVE | ACCURACY costs 2-3 s on a 1928x1208 image
 // of a 28x17 board and still fails on some renders (and on every real photo of one), while the
-// classic detector finds such boards in milliseconds, and in a quarter of the pixels still sees
-// squares of 13 px or more.
+// classic detector finds such boards in milliseconds. The classic search runs on a reduced
+// image only where the squares stay large there: it drops quads under 25 px^2, the far squares
+// of a 30-degree tilt are half the near ones, and a failed search over hundreds of quads costs
+// over a second (one of 30 renders of the 28x17 board failed at half size that way).
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -20,12 +22,14 @@ struct ChessboardSearchPlan {
 };
 
 // Dense: >= 150 inner corners; very large image: >= 4 Mpx. The scale is the largest power of
-// two at which a board spanning 40 % of the image still shows squares of >= 10 px.
+// two at which a board spanning 40 % of the image still shows squares of >= 16 px (so 1 for a
+// 28x17 board at 1928x1208, 2 for a 17x11 one).
 ChessboardSearchPlan planChessboardSearch(const BoardSpec& board, cv::Size image);
 
 // The classic detector (adaptive threshold, normalised image) on `gray` reduced by `scale`
-// (area averaging), behind OpenCV's quick chessboard test so that an image without the board
-// costs milliseconds. Corners (unrefined) in full-resolution pixels, OpenCV's order.
+// (area averaging), behind OpenCV's quick chessboard test (on the half-size image) so that an
+// image without the board costs milliseconds. Corners (unrefined) in full-resolution pixels,
+// OpenCV's order.
 bool findChessboardReduced(const cv::Mat& gray, const BoardSpec& board, int scale,
                            std::vector<cv::Point2f>* pts);
 

@@ -75,9 +75,10 @@ bool detectSB(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point
 // Gradient-based sub-pixel refinement. Its window comes from the corner spacing: large enough
 // to average over the corner, small enough never to reach the neighbouring corner. Run to a
 // tight tolerance (`tolerance_px`, the last step) so that SB and classic starting points
-// converge to the same corner. The large-board path stops at 1e-2 px: its corners end ~0.001 px
-// from the 1e-4 ones (rendered 28x17 boards, tests/camera/chessboard_search_test.cpp) in half
-// the iterations, which matters with hundreds of corners.
+// converge to the same corner. The large-board path starts from the classic detector's own
+// corners and stops at 0.1 px steps, like OpenCV's calibration sample: on rendered 28x17 boards
+// its corners end within ~0.012 px of the 1e-4 ones, equally far from the truth (0.038 px RMS),
+// in a third of the time (tests/camera/chessboard_search_test.cpp, stria bench detect).
 void refineCorners(const cv::Mat& gray, const BoardSpec& board, std::vector<cv::Point2f>* pts,
                    double tolerance_px = 1e-4) {
   const double spacing = minNeighbourSpacing(*pts, board.cols, board.rows);
@@ -129,10 +130,11 @@ Detection detectBoard(const cv::Mat& image, const BoardSpec& board, ChessboardDe
   if (board.type == BoardType::Chessboard) {
     const ChessboardSearchPlan plan = planChessboardSearch(board, gray.size());
     if (detector == ChessboardDetector::Auto && plan.classic_first) {
-      // Dense board or huge image (chessboard_search.h): the classic search on a reduced image
-      // refined at full resolution, then at full resolution, and only then SB.
+      // Dense board or huge image (chessboard_search.h): the classic search (on a reduced image
+      // where the squares allow) refined at full resolution, then the classic search with
+      // OpenCV's own quick test, and only then SB.
       if (findChessboardReduced(gray, board, plan.scale, &pts)) {
-        refineCorners(gray, board, &pts, 1e-2);
+        refineCorners(gray, board, &pts, 0.1);
         d.method = "classic";
       } else {
         pts.clear();

@@ -10,8 +10,9 @@ namespace stria {
 
 enum class ChessboardDetector {
   Auto,         // cv::findChessboardCornersSB + cornerSubPix; Classic when SB finds nothing.
-                // Dense boards (>= 150 corners) and >= 4 Mpx images: Classic first, searched on
-                // a reduced image and refined at full resolution; SB last (chessboard_search.h)
+                // Dense boards (>= 150 corners) and >= 4 Mpx images: Classic first (searched on
+                // a reduced image where the squares allow), refined at full resolution; SB last
+                // (chessboard_search.h)
   SectorBased,  // only cv::findChessboardCornersSB (NORMALIZE_IMAGE | EXHAUSTIVE | ACCURACY)
   Classic,      // only cv::findChessboardCorners (ADAPTIVE_THRESH | NORMALIZE_IMAGE) + cornerSubPix
 };

@@ -1,6 +1,6 @@
-// Large chessboards: the default detector picks the classic search on a reduced image first
-// and refines at full resolution, so a 28x17 board at 1928x1208 costs milliseconds, not the
-// seconds of the sector-based detector.
+// Large chessboards: the default detector picks the classic search first (on a reduced image
+// where the squares allow) and refines at full resolution, so a 28x17 board at 1928x1208 costs
+// milliseconds, not the seconds of the sector-based detector.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -19,7 +19,11 @@ TEST(ChessboardSearch, PlanFollowsTheBoardAndTheImage) {
   const ChessboardSearchPlan big =
       planChessboardSearch(BoardSpec::parse("chessboard:28x17:20"), cv::Size(1928, 1208));
   EXPECT_TRUE(big.classic_first);
-  EXPECT_EQ(big.scale, 2);  // 66 px squares at most: 13 px at half size for a 40 % board
+  EXPECT_EQ(big.scale, 1);  // 66 px squares at most: 13 px at half size for a 40 % board
+  const ChessboardSearchPlan medium =
+      planChessboardSearch(BoardSpec::parse("chessboard:17x11:30"), cv::Size(1928, 1208));
+  EXPECT_TRUE(medium.classic_first);
+  EXPECT_EQ(medium.scale, 2);  // 100 px squares at most: 20 px at half size
   const ChessboardSearchPlan small =
       planChessboardSearch(BoardSpec::parse("chessboard:9x6:25"), cv::Size(800, 600));
   EXPECT_FALSE(small.classic_first);
@@ -56,7 +60,8 @@ TEST(ChessboardSearch, LargeBoardFoundOnTheFirstTryWithFullResolutionAccuracy) {
   }
   EXPECT_LT(worst, 0.15);
   EXPECT_LT(std::sqrt(sum / static_cast<double>(r.truth.size())), 0.06);
-  // The same corners as the classic search at full resolution (same refinement).
+  // The corners of the classic search refined to 1e-4 px steps, up to the 0.1 px stopping step
+  // of the large-board path (detect.cpp: ~0.012 px measured).
   const Detection c = detectBoard(r.image, board, ChessboardDetector::Classic);
   ASSERT_TRUE(c.found);
   double diff = 0;
@@ -66,7 +71,7 @@ TEST(ChessboardSearch, LargeBoardFoundOnTheFirstTryWithFullResolutionAccuracy) {
       "28x17 at 1928x1208: %.1f ms, worst corner error %.4f px, %.4f px from the "
       "full-resolution classic search\n",
       1000 * s, worst, diff);
-  EXPECT_LT(diff, 0.01);
+  EXPECT_LT(diff, 0.03);
 }
 
 TEST(ChessboardSearch, ReducedSearchMapsCornersToFullResolution) {
