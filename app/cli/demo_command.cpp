@@ -47,6 +47,9 @@ void printHuman(const ops::DemoResult& r, const sim::Rig& rig) {
     std::printf("  point-to-plane RMS %.4f mm, held-out voltages %.4f mm (%s model: %.4f / %.4f)\n",
                 g.rms_mm, g.holdout_rms_mm, g.other_model.c_str(), g.other_rms_mm,
                 g.other_holdout_rms_mm);
+    if (!r.galvo_uncovered.empty())
+      std::printf("  the capture plan had fewer than two boards' patterns at %s\n",
+                  r.galvo_uncovered.c_str());
     for (const auto& why : g.skipped_voltages) std::printf("  skipped %s\n", why.c_str());
     std::printf("  vs true planes, at calibrated voltages: angle <= %.4f deg, offset <= %.4f mm\n",
                 g.calibrated.worst_angle_deg, g.calibrated.worst_offset_mm);
@@ -59,6 +62,20 @@ void printHuman(const ops::DemoResult& r, const sim::Rig& rig) {
         "%.4f mm\n",
         g.calibrated_camera_frame.worst_angle_deg, g.calibrated_camera_frame.worst_offset_mm,
         g.between_camera_frame.worst_angle_deg, g.between_camera_frame.worst_offset_mm);
+  }
+  if (r.laser) {
+    const auto& l = *r.laser;
+    std::printf("\nFixed laser plane from %d board poses (%d points, %.1f s with the plates)\n",
+                l.poses_used, l.points, l.seconds);
+    std::printf("  point-to-plane RMS %.4f mm; 1 sigma %.5f deg, %.4f mm\n", l.rms_mm,
+                l.std_angle_deg, l.std_offset_mm);
+    std::printf("  vs the true plane: angle %.5f deg, offset %.4f mm (900 mm out)\n",
+                l.angle_error_deg, l.offset_error_mm);
+    for (const auto& p : l.plates)
+      std::printf(
+          "  %s (plain plate, its line triangulated): %d points, RMS to true plane %.4f mm\n",
+          p.name.c_str(), p.points, p.rms_to_plane_mm);
+    std::printf("  (no scan sweep or positioning experiments: they need a galvo)\n");
   }
   if (r.scan) {
     const auto& s = *r.scan;
@@ -105,8 +122,8 @@ int runDemo(Args& args) {
   checkUsage(o);
   if (!work) o.work_dir = makeWorkDir();
   if (budget) {
-    if (!o.positioning || o.handeye_poses == 0 || o.galvo_poses == 0)
-      throw UsageError("demo: --error-budget needs the positioning experiments");
+    if (!o.positioning || o.handeye_poses == 0 || o.galvo_poses == 0 || !o.rig.has_galvo)
+      throw UsageError("demo: --error-budget needs the positioning experiments (and a galvo)");
     const ops::ErrorBudget b = ops::runErrorBudget(o, terminalProgress(json));
     if (json) {
       printJson({{"rig", o.rig.name},
@@ -151,6 +168,7 @@ int runDemo(Args& args) {
         {"model", g.model},
         {"voltages", g.voltages},
         {"skipped_voltages", g.skipped_voltages},
+        {"uncovered_voltages", r.galvo_uncovered},
         {"rms_mm", g.rms_mm},
         {"holdout_rms_mm", nanToNull(g.holdout_rms_mm)},
         {"comparison",
@@ -180,6 +198,21 @@ int runDemo(Args& args) {
                    {"rms_to_true_plane_mm", s.table.rms_to_plane_mm},
                    {"point_error_rms_mm", s.table.point_rms_mm},
                    {"flatness_mm", s.table.flatness_mm}}}};
+  }
+  if (r.laser) {
+    const auto& l = *r.laser;
+    nlohmann::json plates = nlohmann::json::array();
+    for (const auto& p : l.plates)
+      plates.push_back(
+          {{"name", p.name}, {"points", p.points}, {"rms_to_true_plane_mm", p.rms_to_plane_mm}});
+    j["laser"] = {{"poses_used", l.poses_used},
+                  {"points", l.points},
+                  {"rms_mm", l.rms_mm},
+                  {"std_angle_deg", l.std_angle_deg},
+                  {"std_offset_mm", l.std_offset_mm},
+                  {"angle_error_deg", l.angle_error_deg},
+                  {"offset_error_mm", l.offset_error_mm},
+                  {"plates", plates}};
   }
   if (r.handeye) j["handeye"] = handEyeAccuracyJson(*r.handeye);
   if (r.positioning) addPositioningJson(*r.positioning, j);

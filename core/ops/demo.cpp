@@ -8,6 +8,7 @@
 #include "core/ops/calibrate_galvo.h"
 #include "core/ops/scan.h"
 #include "core/ops/simulate.h"
+#include "core/sim/fixed_laser_capture.h"
 #include "core/sim/ground_truth.h"
 
 namespace stria::ops {
@@ -89,10 +90,13 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   sim.galvo_voltages = o.galvo_voltages;
   sim.scan_steps = o.galvo_poses > 0 ? o.scan_steps : 0;
   sim.handeye_poses = o.handeye_poses;
-  const bool experiments = o.positioning && o.handeye_poses > 0 && o.galvo_poses > 0;
+  // The positioning experiments scan the prism with the galvo's sweep: not with a fixed laser.
+  const bool experiments =
+      o.positioning && o.handeye_poses > 0 && o.galvo_poses > 0 && o.rig.has_galvo;
   // Shares of the progress bar: the experiments' scans take about as long as everything else.
   const double e0 = experiments ? 0.55 : 1.0;
-  simulate(sim, scaledProgress(progress, 0.0, 0.5 * e0));
+  const SimulateResult simulated = simulate(sim, scaledProgress(progress, 0.0, 0.5 * e0));
+  r.galvo_uncovered = simulated.galvo_uncovered;
   r.simulate_seconds = seconds(t0);
 
   // Calibrate from what is on disk only: the images and the session's board description.
@@ -123,6 +127,14 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   if (o.handeye_poses > 0)
     r.handeye = handEyeStep(r, truth, scaledProgress(progress, 0.75 * e0, 0.8 * e0));
   if (o.galvo_poses == 0) return r;
+  if (!o.rig.has_galvo) {
+    // A fixed line laser: its plane from the laser/ set, and the plates under it.
+    const sim::PlateCapturePlan plates;
+    r.laser = fixedLaserAccuracy(r.session_dir, r.calibration_file, o.work_dir, truth,
+                                 plates.size_x_mm / 2, plates.size_y_mm / 2,
+                                 scaledProgress(progress, 0.8 * e0, 1.0));
+    return r;
+  }
 
   t0 = std::chrono::steady_clock::now();
   CalibrateGalvoOptions gal;

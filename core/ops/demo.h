@@ -12,6 +12,7 @@
 #include "core/ops/accuracy.h"
 #include "core/ops/calibrate_camera.h"
 #include "core/ops/calibrate_handeye.h"
+#include "core/ops/fixed_laser_accuracy.h"
 #include "core/ops/positioning_experiments.h"
 #include "core/sim/rig.h"
 
@@ -92,6 +93,10 @@ struct DemoResult {
   std::filesystem::path calibration_file;
   CameraAccuracy camera;
   std::optional<GalvoAccuracy> galvo;
+  // The galvo set's voltages whose stripe crosses fewer than two boards' patterns (the
+  // simulator's plan says so before calibration skips them); empty: none.
+  std::string galvo_uncovered;
+  std::optional<FixedLaserAccuracy> laser;  // a rig with a fixed laser (galvo: none)
   std::optional<ScanAccuracy> scan;
   std::optional<HandEyeAccuracy> handeye;
   std::optional<PositioningReport> positioning;

@@ -64,3 +64,50 @@ TEST(CliFixedLaser, CalibrateLaserJsonAndUsage) {
 
 }  // namespace
 }  // namespace stria
+
+namespace stria {
+namespace {
+
+// The fixed-laser rig from the command line: simulate writes a laser/ set and plates, and the
+// demo scores the laser plane and the plates (no galvo or scan keys, no positioning).
+TEST(CliFixedLaser, SimulateAndDemoOnTheFixedLaserRig) {
+  test::TempDir tmp;
+  auto r = test::runStria("simulate --rig fixed-laser --out '" + (tmp / "s").string() +
+                          "' --views 0 --galvo-poses 3 --handeye-poses 0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto sim = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(sim.at("fixed_laser").get<bool>());
+  EXPECT_EQ(sim.at("laser_images").get<int>(), 6);
+  EXPECT_EQ(sim.at("plates").get<int>(), 3);
+  EXPECT_EQ(sim.at("galvo_images").get<int>(), 0);
+  EXPECT_TRUE(std::filesystem::exists(tmp / "s" / "laser" / "pose_002" / "laser_on.png"));
+  EXPECT_TRUE(std::filesystem::exists(tmp / "s" / "scan" / "plate_002" / "scan.yaml"));
+
+  r = test::runStria(
+      "demo --rig fixed-laser --views 8 --galvo-poses 3 --handeye-poses 0 "
+      "--no-loo --json --work '" +
+      (tmp / "d").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto demo = nlohmann::json::parse(r.out);
+  EXPECT_EQ(demo.at("rig").get<std::string>(), "fixed-laser");
+  EXPECT_FALSE(demo.contains("galvo"));
+  EXPECT_FALSE(demo.contains("multi_position"));
+  // Bounds for the plumbing: with 8 camera views the camera's own error (about 0.3 mm at 900 mm
+  // here) dominates; the laser step's accuracy is tested with the true camera in
+  // ops.FixedLaserRig (0.002 deg, 0.003 mm) and the 20-view demo gives 0.004 deg, 0.027 mm.
+  const auto& laser = demo.at("laser");
+  EXPECT_EQ(laser.at("poses_used").get<int>(), 3);
+  EXPECT_LT(laser.at("angle_error_deg").get<double>(), 0.1);
+  EXPECT_LT(laser.at("offset_error_mm").get<double>(), 1.0);
+  ASSERT_EQ(laser.at("plates").size(), 3u);
+  for (const auto& p : laser.at("plates")) {
+    EXPECT_GT(p.at("points").get<int>(), 300) << p;
+    EXPECT_LT(p.at("rms_to_true_plane_mm").get<double>(), 0.3) << p;
+  }
+  r = test::runStria("demo --rig fixed-laser --error-budget --work '" + (tmp / "e").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("galvo"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace stria
