@@ -187,7 +187,8 @@ const std::vector<Command>& commands() {
       {"calibrate handeye", "hand-eye (T_base_cam, board on the flange) and tool frame, jointly",
        "usage: stria calibrate handeye (--session DIR --calib CALIB.yaml | --pairs FILE)\n"
        "                 [--setup eye-to-hand|eye-in-hand] [--method linear|shah|li|refined]\n"
-       "                 [--tool-board FILE] [--robust] --out CALIB.yaml [--json]\n"
+       "                 [--tool-board FILE] [--robust] [--cross-validate] --out CALIB.yaml\n"
+       "                 [--json]\n"
        "\n"
        "Solves X * A_i = B_i * Y (paper Eq. 6) with A_i = T_cam_board_i, B_i = T_base_flange_i.\n"
        "Eye-to-hand (board on the tool, camera fixed): X = T_base_cam, Y = T_flange_board.\n"
@@ -211,13 +212,18 @@ const std::vector<Command>& commands() {
        "  --tool-board FILE board-on-tool drawing (docs/handeye.md); default\n"
        "                    DIR/handeye/tool_board.yaml when present\n"
        "  --robust          Huber loss in the refinement (a few bad corners or poses)\n"
+       "  --cross-validate  leave-one-pose-out: each pose's board pose (and corners) predicted\n"
+       "                    from the others' X and Y; names poses the others do not predict\n"
        "  --out FILE        calibration file to write (may equal --calib)\n"
        "  --json            setup, method, X, Y (16 numbers each, row-major, mm), methods {name:\n"
        "                    {X, Y, rot_deg, trans_mm}}, std {X, Y: {trans_mm, rot_deg}},\n"
        "                    inconsistent_pairs, inconsistent_poses, residuals, T_flange_tool,\n"
        "                    rotation_corrections_max, unit_warning, likely_mistake {name, fix,\n"
        "                    message, residual_before_mm, residual_after_mm, rot_before_deg,\n"
-       "                    rot_after_deg, also_fits}\n",
+       "                    rot_after_deg, also_fits}; with --cross-validate cross_validation\n"
+       "                    {rms_px, trans_mm, rot_deg (means over the folds), X_std_mm,\n"
+       "                    X_std_deg, Y_std_mm, Y_std_deg (jackknife), outlier_poses,\n"
+       "                    per_pose [{name, trans_mm, rot_deg, reproj_px}]}\n",
        runCalibrateHandEye},
       {"locate", "find the target (prism vertex or picked point) in a scanned cloud",
        "usage: stria locate --cloud CLOUD [--calib CALIB.yaml] [--target prism|point]\n"

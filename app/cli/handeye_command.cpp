@@ -30,6 +30,7 @@ int runCalibrateHandEye(Args& args) {
   if (auto v = args.value("--tool-board")) o.tool_board = *v;
   o.out = args.required("--out");
   o.robust = args.flag("--robust");
+  o.cross_validate = args.flag("--cross-validate");
   const bool json = args.flag("--json");
   args.finish();
   checkUsage(o);
@@ -93,6 +94,20 @@ int runCalibrateHandEye(Args& args) {
       j["T_flange_tool"] = rowMajorJson(*r.T_flange_tool);
       j["T_tool_board"] = rowMajorJson(*r.T_tool_board);
     }
+    if (r.cross_validation) {
+      const auto& cv = *r.cross_validation;
+      nlohmann::json per = nlohmann::json::array();
+      for (const auto& h : cv.per_pose) {
+        nlohmann::json e{{"name", h.name}, {"trans_mm", h.trans_mm}, {"rot_deg", h.rot_deg}};
+        if (h.reproj_px >= 0) e["reproj_px"] = h.reproj_px;
+        per.push_back(e);
+      }
+      j["cross_validation"] = {{"trans_mm", cv.trans_mm},           {"rot_deg", cv.rot_deg},
+                               {"X_std_mm", cv.X_std_mm},           {"X_std_deg", cv.X_std_deg},
+                               {"Y_std_mm", cv.Y_std_mm},           {"Y_std_deg", cv.Y_std_deg},
+                               {"outlier_poses", cv.outlier_poses}, {"per_pose", per}};
+      if (cv.rms_px >= 0) j["cross_validation"]["rms_px"] = cv.rms_px;
+    }
     j["seconds"] = r.seconds;
     j["out"] = o.out.string();
     printJson(j);
@@ -122,6 +137,23 @@ int runCalibrateHandEye(Args& args) {
     std::printf("  WARNING inconsistent poses (robot and camera motion disagree):");
     for (const auto& n : r.inconsistent_poses) std::printf(" %s", n.c_str());
     std::printf("\n");
+  }
+  if (r.cross_validation) {
+    const auto& cv = *r.cross_validation;
+    std::printf(
+        "  leave-one-pose-out: each pose predicted from the others' X and Y: mean %.4f mm, "
+        "%.4f deg",
+        cv.trans_mm, cv.rot_deg);
+    if (cv.rms_px >= 0) std::printf(", corners %.4f px RMS", cv.rms_px);
+    std::printf(
+        "\n    spread over the folds (jackknife 1-sigma): X %.3f mm %.4f deg, Y %.3f mm "
+        "%.4f deg\n",
+        cv.X_std_mm, cv.X_std_deg, cv.Y_std_mm, cv.Y_std_deg);
+    if (!cv.outlier_poses.empty()) {
+      std::printf("  WARNING poses the others do not predict (wrong pose file or image?):");
+      for (const auto& n : cv.outlier_poses) std::printf(" %s", n.c_str());
+      std::printf("\n");
+    }
   }
   for (const auto& s : r.skipped_views) std::printf("  skipped %s\n", s.c_str());
   if (!r.unit_warning.empty()) std::printf("  WARNING %s\n", r.unit_warning.c_str());

@@ -197,6 +197,15 @@ CalibrateHandEyeResult calibrateHandEye(const CalibrateHandEyeOptions& o,
     throw std::runtime_error(std::string(e.what()) + " (" + r.likely_mistake->message + ")");
   }
 
+  if (o.cross_validate) {
+    handeye::ImageRefineOptions io;
+    io.robust = o.robust;
+    handeye::PairRefineOptions po;
+    po.robust = o.robust;
+    r.cross_validation = handeye::crossValidate(problem, in.observations,
+                                                calib.camera ? calib.camera->model : CameraModel{},
+                                                io, po, scaledProgress(progress, 0.85, 0.98));
+  }
   r.method = o.method;
   for (const auto& m : r.methods)
     if (m.method == o.method) r.chosen = m.solution;

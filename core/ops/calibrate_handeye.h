@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/geometry/progress.h"
+#include "core/handeye/cross_validation.h"
 #include "core/handeye/mistakes.h"
 #include "core/handeye/problem.h"
 #include "core/handeye/refined.h"
@@ -30,6 +31,9 @@ struct CalibrateHandEyeOptions {
                                      // when it exists
   std::filesystem::path out;         // calibration file to write (may equal calib)
   bool robust = false;               // Huber loss in the refinement
+  // Leave-one-pose-out: each station predicted from the others (handeye/cross_validation.h);
+  // one more refinement per pose. `stria calibrate handeye --cross-validate`.
+  bool cross_validate = false;
   void check() const;
 };
 
@@ -58,6 +62,7 @@ struct CalibrateHandEyeResult {
   // the data as given; the calibration itself is still solved from the data as given.
   std::optional<handeye::MistakeFit> likely_mistake;
   std::optional<Pose> T_flange_tool, T_tool_board;
+  std::optional<handeye::CrossValidation> cross_validation;  // with options.cross_validate
   int poses_used = 0;
   double rms_reproj_px = -1;
   double seconds = 0;

@@ -7,13 +7,13 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/io/calibration_file.h"
 #include "core/ops/calibrate_laser.h"
 #include "core/ops/scan.h"
 #include "core/ops/simulate.h"
 #include "core/sim/ground_truth.h"
 #include "core/sim/rig.h"
 #include "support/test_support.h"
+#include "support/true_camera.h"
 
 namespace stria::ops {
 namespace {
@@ -35,11 +35,7 @@ TEST(FixedLaserRig, ThePlaneAndThreePlatesMatchTheTruth) {
   EXPECT_EQ(sr.galvo_images, 0);
   EXPECT_FALSE(fs::exists(tmp / "session" / "galvo"));
 
-  RigCalibration c;
-  CameraSection cam;
-  cam.model = s.rig.camera.model;
-  c.camera = cam;
-  writeCalibration(tmp / "camera.yaml", c);
+  test::writeTrueCameraCalibration(tmp / "camera.yaml", s.rig.camera.model);
   CalibrateLaserOptions lo;
   lo.calib = tmp / "camera.yaml";
   lo.session = tmp / "session";

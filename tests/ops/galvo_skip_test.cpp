@@ -14,6 +14,7 @@
 #include "core/ops/simulate.h"
 #include "core/sim/rig.h"
 #include "support/test_support.h"
+#include "support/true_camera.h"
 
 namespace stria::ops {
 namespace {
@@ -30,11 +31,7 @@ TEST(GalvoSkip, AVoltageThatLosesItsSecondBoardInTheGalvoStepIsSkippedAndReporte
   s.handeye_poses = 0;
   s.scan_steps = 0;
   simulate(s);
-  RigCalibration c;
-  CameraSection cam;
-  cam.model = s.rig.camera.model;
-  c.camera = cam;
-  writeCalibration(tmp / "camera.yaml", c);
+  test::writeTrueCameraCalibration(tmp / "camera.yaml", s.rig.camera.model);
 
   CalibrateGalvoOptions o;
   o.calib = tmp / "camera.yaml";

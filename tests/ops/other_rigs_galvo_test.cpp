@@ -7,12 +7,12 @@
 
 #include <cstdio>
 
-#include "core/io/calibration_file.h"
 #include "core/ops/accuracy.h"
 #include "core/ops/calibrate_galvo.h"
 #include "core/ops/simulate.h"
 #include "core/sim/rig.h"
 #include "support/test_support.h"
+#include "support/true_camera.h"
 
 namespace stria::ops {
 namespace {
@@ -34,11 +34,7 @@ TEST_P(OtherRigsGalvo, CalibratesSkippingOnlyThePlannedGaps) {
   std::printf("%s: voltages %+.3f to %+.3f V; plan's gaps: %s\n", GetParam(), sr.galvo_from_volts,
               sr.galvo_to_volts, sr.galvo_uncovered.empty() ? "none" : sr.galvo_uncovered.c_str());
 
-  RigCalibration c;
-  CameraSection cam;
-  cam.model = s.rig.camera.model;
-  c.camera = cam;
-  writeCalibration(tmp / "camera.yaml", c);
+  test::writeTrueCameraCalibration(tmp / "camera.yaml", s.rig.camera.model);
   CalibrateGalvoOptions o;
   o.calib = tmp / "camera.yaml";
   o.session = tmp / "session";
