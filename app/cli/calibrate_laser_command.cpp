@@ -45,8 +45,11 @@ int runCalibrateLaser(Args& args) {
               r.poses_used, r.source.c_str(), r.points, r.inliers, r.seconds);
   std::printf("  n = (%.6f, %.6f, %.6f), n . x = %.4f mm (camera frame)\n", n.x(), n.y(), n.z(),
               d_mm);
-  std::printf("  point-to-plane RMS %.4f mm; 1-sigma normal %.5f deg, offset %.4f mm\n", r.rms_mm,
-              r.std_angle_deg, r.std_offset_mm);
+  // The fit's own uncertainty: the camera calibration's error (board poses, rays) is not in it.
+  std::printf(
+      "  point-to-plane RMS %.4f mm; 1-sigma of the fit alone (a lower bound: the camera's error "
+      "is not in it) normal %.5f deg, offset %.4f mm\n",
+      r.rms_mm, r.std_angle_deg, r.std_offset_mm);
   for (const auto& s : r.skipped_poses) std::printf("  skipped %s\n", s.c_str());
   std::printf("wrote %s\n", o.out.c_str());
   return 0;

@@ -67,8 +67,8 @@ void printHuman(const ops::DemoResult& r, const sim::Rig& rig) {
     const auto& l = *r.laser;
     std::printf("\nFixed laser plane from %d board poses (%d points, %.1f s with the plates)\n",
                 l.poses_used, l.points, l.seconds);
-    std::printf("  point-to-plane RMS %.4f mm; 1 sigma %.5f deg, %.4f mm\n", l.rms_mm,
-                l.std_angle_deg, l.std_offset_mm);
+    std::printf("  point-to-plane RMS %.4f mm; 1 sigma of the fit alone %.5f deg, %.4f mm\n",
+                l.rms_mm, l.std_angle_deg, l.std_offset_mm);
     std::printf("  vs the true plane: angle %.5f deg, offset %.4f mm (900 mm out)\n",
                 l.angle_error_deg, l.offset_error_mm);
     for (const auto& p : l.plates)
