@@ -55,7 +55,7 @@ struct StripeOptions {
   double min_peak = 30;   // DN above local background, in the image's own DN
   // ... and at least this many noise sigmas of the image (estimateImageNoise over the ROI and
   // mask), so a 12-bit or high-gain image's noise peaks never pass for a stripe; 0: min_peak only.
-  double min_peak_sigmas = 8;
+  double min_peak_sigmas = 6;
   double min_width_px = 1.0;  // FWHM limits along the scan line
   double max_width_px = 20.0;
   cv::Rect roi;                   // empty = whole image

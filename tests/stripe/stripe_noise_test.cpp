@@ -66,7 +66,7 @@ TEST(StripeNoise, ACleanEightBitImageKeepsItsThreshold) {
   StripeOptions o;
   o.direction = ScanDirection::Rows;
   const StripeResult r = extractStripe(img, o);
-  EXPECT_EQ(r.min_peak_used, o.min_peak);  // 8 x 1.5 DN is below 30 DN
+  EXPECT_EQ(r.min_peak_used, o.min_peak);  // 6 x 1.5 DN is below 30 DN
   EXPECT_GT(r.points.size(), 190u);
   StripeOptions negative = o;
   negative.min_peak_sigmas = -1;
