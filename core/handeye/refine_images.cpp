@@ -131,8 +131,20 @@ Refined refineWithImages(const Problem& p, const std::vector<BoardObservation>& 
                                   " corners in all views are too few for 12 unknowns");
     ceres::Solver::Summary summary;
     ceres::Solve(solverOptions(o.max_iterations), &problem, &summary);
-    if (!summary.IsSolutionUsable())
-      throw std::runtime_error("hand-eye image refinement: the solver failed: " + summary.message);
+    // The second pass starts at the first one's optimum: with the tight tolerances, rounding can
+    // make every trial step's model decrease non-positive, which Ceres counts as invalid steps and
+    // ends in FAILURE although nothing is wrong (seen once in a CLI capture run). The first pass's
+    // solution stands then (zero deltas); any other failure is one.
+    if (!summary.IsSolutionUsable()) {
+      if (pass == 1 && summary.termination_type == ceres::FAILURE &&
+          std::isfinite(summary.initial_cost)) {
+        x.fill(0);
+        y.fill(0);
+      } else {
+        throw std::runtime_error("hand-eye image refinement: the solver failed: " +
+                                 summary.message);
+      }
+    }
     out.iterations += static_cast<int>(summary.iterations.size());
     X = perturbed(X, Eigen::Map<const Vec6>(x.data()));
     Y = perturbed(Y, Eigen::Map<const Vec6>(y.data()));
