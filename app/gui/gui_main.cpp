@@ -58,7 +58,8 @@ int runGui(const GuiOptions& options) {
 
   Workbench workbench;
   try {
-    const sim::Rig rig = options.rig.empty() ? sim::builtinPaperRig() : sim::loadRigByName(options.rig);
+    const sim::Rig rig =
+        options.rig.empty() ? sim::builtinPaperRig() : sim::loadRigByName(options.rig);
     // The tour always runs on the virtual rig; otherwise the devices chosen last time.
     if (options.tour_dir.empty())
       useRememberedDevices(workbench, rig);
