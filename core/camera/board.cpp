@@ -139,6 +139,20 @@ std::string BoardSpec::toString() const {
 
 cv::Size BoardSpec::patternSize() const { return {cols, rows}; }
 
+std::array<cv::Point2d, 4> BoardSpec::patternCorners() const {
+  const auto object = objectPoints();
+  double x0 = object[0].x, y0 = object[0].y, x1 = x0, y1 = y0;
+  for (const auto& p : object) {
+    x0 = std::min<double>(x0, p.x);
+    y0 = std::min<double>(y0, p.y);
+    x1 = std::max<double>(x1, p.x);
+    y1 = std::max<double>(y1, p.y);
+  }
+  const double s = spacing_mm;
+  return {cv::Point2d(x0 - s, y0 - s), cv::Point2d(x1 + s, y0 - s), cv::Point2d(x1 + s, y1 + s),
+          cv::Point2d(x0 - s, y1 + s)};
+}
+
 std::vector<cv::Point3f> BoardSpec::objectPoints() const {
   check();
   std::vector<cv::Point3f> pts;

@@ -1,5 +1,6 @@
 #pragma once
 // Calibration targets: chessboards and (a)symmetric circle grids, described by a spec string.
+#include <array>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ struct BoardSpec {
   // within a row by column (j = 0..cols-1). Chessboard / circles: (j*s, i*s, 0);
   // acircles: ((2*j + i%2)*s, i*s, 0).
   std::vector<cv::Point3f> objectPoints() const;
+  // The pattern's printed extent in the board frame (z = 0): one spacing beyond the outermost
+  // features (a chessboard's outer squares), corners in order (x0,y0) (x1,y0) (x1,y1) (x0,y1).
+  std::array<cv::Point2d, 4> patternCorners() const;
 
   bool operator==(const BoardSpec& o) const {
     return type == o.type && cols == o.cols && rows == o.rows && spacing_mm == o.spacing_mm;

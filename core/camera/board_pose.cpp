@@ -42,19 +42,11 @@ BoardPose estimateBoardPose(const CameraModel& camera, const BoardSpec& board,
 
 cv::Mat boardPatternMask(const CameraModel& camera, const BoardSpec& board, const Pose& T_cam_board,
                          double inset_px) {
-  const auto object = board.objectPoints();
-  float x0 = object[0].x, y0 = object[0].y, x1 = x0, y1 = y0;
-  for (const auto& p : object) {
-    x0 = std::min(x0, p.x);
-    y0 = std::min(y0, p.y);
-    x1 = std::max(x1, p.x);
-    y1 = std::max(y1, p.y);
-  }
-  const double s = board.spacing_mm;
   // Outline sampled densely so lens distortion bends it correctly.
   std::vector<Eigen::Vector3d> outline;
-  const Eigen::Vector2d c[4] = {
-      {x0 - s, y0 - s}, {x1 + s, y0 - s}, {x1 + s, y1 + s}, {x0 - s, y1 + s}};
+  const auto corners = board.patternCorners();
+  Eigen::Vector2d c[4];
+  for (int e = 0; e < 4; ++e) c[e] = {corners[e].x, corners[e].y};
   for (int e = 0; e < 4; ++e)
     for (int k = 0; k < 32; ++k) {
       const Eigen::Vector2d p = c[e] + (c[(e + 1) % 4] - c[e]) * (k / 32.0);

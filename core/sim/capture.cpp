@@ -130,8 +130,6 @@ std::pair<double, double> coveredVoltages(const Rig& rig, const std::vector<Pose
   return {best_lo, best_hi};
 }
 
-}  // namespace
-
 // The planned voltages whose stripe crosses the pattern (where calibration measures) of fewer
 // than two boards over at least a quarter of its short side: the calibration will likely skip
 // them. Names them, e.g. "-5.000 V (1 board), +3.600 V (0 boards)"; empty when none.
@@ -152,6 +150,8 @@ std::string voltagesWithoutTwoPatterns(const Rig& rig, const std::vector<Pose>& 
   }
   return out;
 }
+
+}  // namespace
 
 GalvoSetCoverage captureGalvoSet(CaptureContext& ctx, const GalvoCapturePlan& plan,
                                  const Progress& progress) {

@@ -61,18 +61,9 @@ namespace {
 // The region of the board a stripe length is measured on, in the board frame.
 std::vector<Eigen::Vector3d> boardRegion(const SimBoard& board, BoardRegion region) {
   if (region == BoardRegion::Outline) return boardOutline(board);
-  const auto object = board.spec.objectPoints();
-  double x0 = object[0].x, y0 = object[0].y, x1 = x0, y1 = y0;
-  for (const auto& p : object) {
-    x0 = std::min<double>(x0, p.x);
-    y0 = std::min<double>(y0, p.y);
-    x1 = std::max<double>(x1, p.x);
-    y1 = std::max<double>(y1, p.y);
-  }
-  // One spacing beyond the outermost features, as the calibration's pattern mask
-  // (boardPatternMask): a chessboard's outer squares.
-  const double s = board.spec.spacing_mm;
-  return {{x0 - s, y0 - s, 0}, {x1 + s, y0 - s, 0}, {x1 + s, y1 + s, 0}, {x0 - s, y1 + s, 0}};
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& c : board.spec.patternCorners()) out.emplace_back(c.x, c.y, 0.0);
+  return out;
 }
 }  // namespace
 

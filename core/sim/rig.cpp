@@ -331,12 +331,19 @@ const std::vector<std::string>& builtinRigNames() {
   return names;
 }
 
+namespace {
+std::string builtinRigList() {
+  std::string list;
+  for (const auto& n : builtinRigNames()) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+}  // namespace
+
 const std::string& builtinRigYaml(const std::string& name) {
   for (const auto& [n, yaml] : builtin_rigs::files())
     if (n == name) return yaml;
-  std::string list;
-  for (const auto& n : builtinRigNames()) list += (list.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("no built-in rig '" + name + "' (built-in: " + list + ")");
+  throw std::invalid_argument("no built-in rig '" + name + "' (built-in: " + builtinRigList() +
+                              ")");
 }
 
 Rig builtinRig(const std::string& name) {
@@ -352,10 +359,8 @@ Rig loadRigByName(const std::string& name_or_file) {
   const auto& names = builtinRigNames();
   if (std::find(names.begin(), names.end(), name_or_file) != names.end())
     return builtinRig(name_or_file);
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  throw std::runtime_error(name_or_file + ": no such rig file, and not a built-in rig (" + list +
-                           ")");
+  throw std::runtime_error(name_or_file + ": no such rig file, and not a built-in rig (" +
+                           builtinRigList() + ")");
 }
 
 DhRobot applyDhError(const DhRobot& nominal, const std::vector<DhError>& error) {
