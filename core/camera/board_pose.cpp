@@ -7,12 +7,13 @@
 
 namespace stria {
 
-BoardPose estimateBoardPose(const CameraModel& camera, const BoardSpec& board,
-                            const std::vector<cv::Point2f>& image_points) {
-  const std::vector<cv::Point3f> object = board.objectPoints();
-  if (image_points.size() != object.size())
-    throw std::invalid_argument("board pose: " + std::to_string(image_points.size()) +
-                                " image points for a board of " + std::to_string(object.size()));
+namespace {
+
+BoardPose poseFromPoints(const CameraModel& camera, const std::vector<cv::Point3f>& object,
+                         const std::vector<cv::Point2f>& image_points) {
+  if (object.size() < 4)
+    throw std::invalid_argument("board pose: " + std::to_string(object.size()) +
+                                " points; at least 4 are needed");
   const cv::Mat K = camera.cameraMatrix(), D = camera.distCoeffs();
   cv::Mat rvec, tvec;
   if (!cv::solvePnP(object, image_points, K, D, rvec, tvec, false, cv::SOLVEPNP_ITERATIVE))
@@ -38,6 +39,22 @@ BoardPose estimateBoardPose(const CameraModel& camera, const BoardSpec& board,
   }
   out.rms_px = std::sqrt(sum2 / object.size());
   return out;
+}
+
+}  // namespace
+
+BoardPose estimateBoardPose(const CameraModel& camera, const BoardSpec& board,
+                            const std::vector<cv::Point2f>& image_points) {
+  const std::vector<cv::Point3f> object = board.objectPoints();
+  if (image_points.size() != object.size())
+    throw std::invalid_argument("board pose: " + std::to_string(image_points.size()) +
+                                " image points for a board of " + std::to_string(object.size()));
+  return poseFromPoints(camera, object, image_points);
+}
+
+BoardPose estimateBoardPose(const CameraModel& camera, const BoardSpec& board,
+                            const Detection& detection) {
+  return poseFromPoints(camera, detectedObjectPoints(board, detection), detection.points);
 }
 
 cv::Mat boardPatternMask(const CameraModel& camera, const BoardSpec& board, const Pose& T_cam_board,

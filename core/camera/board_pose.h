@@ -6,6 +6,7 @@
 
 #include "core/camera/board.h"
 #include "core/camera/camera_model.h"
+#include "core/camera/detect.h"
 #include "core/geometry/transform.h"
 
 namespace stria {
@@ -18,6 +19,9 @@ struct BoardPose {
 // Throws std::invalid_argument when the point count does not match the board.
 BoardPose estimateBoardPose(const CameraModel& camera, const BoardSpec& board,
                             const std::vector<cv::Point2f>& image_points);
+// Any detection, also one that sees the board in part (its ids); needs >= 4 points.
+BoardPose estimateBoardPose(const CameraModel& camera, const BoardSpec& board,
+                            const Detection& detection);
 
 // 8-bit mask (255 inside) of the pattern area: the outer squares of a chessboard (or one
 // spacing beyond the outer circles), shrunk by `inset_px` so edge pixels are excluded.

@@ -178,4 +178,27 @@ Detection detectBoard(const cv::Mat& image, const BoardSpec& board, ChessboardDe
   return d;
 }
 
+std::vector<cv::Point3f> detectedObjectPoints(const BoardSpec& board, const Detection& detection) {
+  const std::vector<cv::Point3f> all = board.objectPoints();
+  if (detection.ids.empty()) {
+    if (detection.points.size() != all.size())
+      throw std::invalid_argument("detection: " + std::to_string(detection.points.size()) +
+                                  " points for board " + board.toString() + " of " +
+                                  std::to_string(all.size()) + " and no ids");
+    return all;
+  }
+  if (detection.ids.size() != detection.points.size())
+    throw std::invalid_argument("detection: " + std::to_string(detection.points.size()) +
+                                " points but " + std::to_string(detection.ids.size()) + " ids");
+  std::vector<cv::Point3f> out;
+  out.reserve(detection.ids.size());
+  for (int id : detection.ids) {
+    if (id < 0 || id >= static_cast<int>(all.size()))
+      throw std::invalid_argument("detection: point id " + std::to_string(id) + " outside board " +
+                                  board.toString());
+    out.push_back(all[id]);
+  }
+  return out;
+}
+
 }  // namespace stria

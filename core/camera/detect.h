@@ -20,7 +20,10 @@ enum class ChessboardDetector {
 struct Detection {
   bool found = false;
   // board.pointCount() points when found, in BoardSpec::objectPoints() order; empty otherwise.
+  // A board that may be seen in part (ChArUco) gives the points it found, with `ids`.
   std::vector<cv::Point2f> points;
+  // Index into BoardSpec::objectPoints() of each point; empty means every point, in order.
+  std::vector<int> ids;
   std::string method;  // "sb+subpix", "sb", "classic" or "circles"; empty when not found
   // True when the board's own pattern fixes which end is point 0, so T_cam_board is the same
   // physical frame in every image (needed by hand-eye calibration): chessboards with cols + rows
@@ -47,5 +50,9 @@ cv::Mat toGray8(const cv::Mat& image);
 // Asymmetric grids keep OpenCV's order (their layout fixes the orientation).
 Detection detectBoard(const cv::Mat& image, const BoardSpec& board,
                       ChessboardDetector detector = ChessboardDetector::Auto);
+
+// The board-frame points of a detection's points, in the same order (uses `ids` when set).
+// Throws std::invalid_argument when an id is out of range or the counts differ.
+std::vector<cv::Point3f> detectedObjectPoints(const BoardSpec& board, const Detection& detection);
 
 }  // namespace stria
