@@ -19,7 +19,7 @@ function(stria_module name)
 endfunction()
 
 stria_module(geometry DEPS Eigen3::Eigen opencv_core)
-stria_module(camera DEPS stria_geometry opencv_imgproc opencv_calib3d opencv_features2d)
+stria_module(camera DEPS stria_geometry opencv_imgproc opencv_calib3d opencv_features2d opencv_aruco)
 stria_module(robot DEPS stria_geometry)
 stria_module(stripe DEPS stria_geometry opencv_core opencv_imgproc)
 stria_module(galvo DEPS stria_camera stria_geometry Ceres::ceres)
