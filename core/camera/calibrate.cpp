@@ -30,16 +30,76 @@ void checkViews(const std::vector<ViewObservation>& views, const BoardSpec& boar
   const size_t n = static_cast<size_t>(board.pointCount());
   for (size_t i = 0; i < views.size(); ++i) {
     const auto& pts = views[i].image_points;
-    if (pts.size() != n)
+    const auto& ids = views[i].ids;
+    if (ids.empty() && pts.size() != n)
       throw std::invalid_argument(std::string(where) + ": " + viewLabel(views, i) + " has " +
                                   std::to_string(pts.size()) + " points, board " +
                                   board.toString() + " has " + std::to_string(n) +
                                   (pts.empty() ? " (board not detected?)" : ""));
+    if (!ids.empty()) {
+      if (ids.size() != pts.size())
+        throw std::invalid_argument(std::string(where) + ": " + viewLabel(views, i) + " has " +
+                                    std::to_string(pts.size()) + " points but " +
+                                    std::to_string(ids.size()) + " ids");
+      if (pts.size() < 6)
+        throw std::invalid_argument(std::string(where) + ": " + viewLabel(views, i) + " has " +
+                                    std::to_string(pts.size()) +
+                                    " points of the board; at least 6 are needed");
+      std::vector<int> sorted = ids;
+      std::sort(sorted.begin(), sorted.end());
+      if (sorted.front() < 0 || sorted.back() >= static_cast<int>(n))
+        throw std::invalid_argument(std::string(where) + ": " + viewLabel(views, i) +
+                                    " has a point id outside board " + board.toString());
+      if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+        throw std::invalid_argument(std::string(where) + ": " + viewLabel(views, i) +
+                                    " has a point id twice");
+    }
     for (const auto& p : pts)
       if (!std::isfinite(p.x) || !std::isfinite(p.y))
         throw std::invalid_argument(std::string(where) + ": " + viewLabel(views, i) +
                                     " has a non-finite image point");
   }
+}
+
+// The board points of a (checked) view, in the order of its image points.
+std::vector<cv::Point3f> viewObjectPoints(const ViewObservation& view,
+                                          const std::vector<cv::Point3f>& all) {
+  if (view.ids.empty()) return all;
+  std::vector<cv::Point3f> out;
+  out.reserve(view.ids.size());
+  for (int id : view.ids) out.push_back(all[static_cast<size_t>(id)]);
+  return out;
+}
+
+// The image positions of the board's four outer points (first point, end of the first row,
+// last point, start of the last row): the points themselves for a full view, else mapped by the
+// homography of the points the view has.
+std::array<cv::Point2d, 4> outerQuad(const ViewObservation& view, const BoardSpec& board,
+                                     const std::vector<cv::Point3f>& all) {
+  const size_t cols = static_cast<size_t>(board.pointCols());
+  const size_t rows = static_cast<size_t>(board.pointRows());
+  const size_t corner_ids[4] = {0, cols - 1, rows * cols - 1, (rows - 1) * cols};
+  std::array<cv::Point2d, 4> q;
+  if (view.ids.empty()) {
+    for (int k = 0; k < 4; ++k) q[static_cast<size_t>(k)] = view.image_points[corner_ids[k]];
+    return q;
+  }
+  std::vector<cv::Point2f> board_xy;
+  for (int id : view.ids)
+    board_xy.emplace_back(all[static_cast<size_t>(id)].x, all[static_cast<size_t>(id)].y);
+  const cv::Mat H = cv::findHomography(board_xy, view.image_points, 0);
+  std::vector<cv::Point2f> corners, mapped;
+  for (size_t id : corner_ids) corners.emplace_back(all[id].x, all[id].y);
+  if (H.empty()) {
+    // Degenerate (points on a line): no area, the quad collapses to the points' mean.
+    cv::Point2d m(0, 0);
+    for (const auto& p : view.image_points) m += cv::Point2d(p) / double(view.image_points.size());
+    q.fill(m);
+    return q;
+  }
+  cv::perspectiveTransform(corners, mapped, H);
+  for (size_t k = 0; k < 4; ++k) q[k] = mapped[k];
+  return q;
 }
 
 Pose poseFromRvecTvec(const cv::Mat& rvec, const cv::Mat& tvec) {
@@ -117,7 +177,7 @@ Coverage computeCoverage(const std::vector<ViewObservation>& views, const BoardS
   const double w = image_size.width, h = image_size.height;
   Coverage c;
   c.cell_counts.assign(kCoverageCols * kCoverageRows, 0);
-  const size_t cols = static_cast<size_t>(board.cols), rows = static_cast<size_t>(board.rows);
+  const std::vector<cv::Point3f> all = board.objectPoints();
   for (size_t i = 0; i < views.size(); ++i) {
     const auto& pts = views[i].image_points;
     double su = 0, sv = 0;
@@ -131,7 +191,8 @@ Coverage computeCoverage(const std::vector<ViewObservation>& views, const BoardS
                                  kCoverageRows - 1);
       ++c.cell_counts[static_cast<size_t>(cv_ * kCoverageCols + cu)];
     }
-    const cv::Point2d q[4] = {pts[0], pts[cols - 1], pts[rows * cols - 1], pts[(rows - 1) * cols]};
+    const std::array<cv::Point2d, 4> quad = outerQuad(views[i], board, all);
+    const cv::Point2d* q = quad.data();
     const double area = quadArea(q);
     const double border = std::sqrt(area);
     const double n = static_cast<double>(pts.size());
@@ -158,11 +219,15 @@ CameraCalibrationResult calibrateCamera(const std::vector<ViewObservation>& view
   if (views.size() < 3)
     throw std::invalid_argument("calibrateCamera: need at least 3 views with the board, got " +
                                 std::to_string(views.size()));
-  const std::vector<cv::Point3f> object = board.objectPoints();
-  std::vector<std::vector<cv::Point3f>> object_points(views.size(), object);
+  const std::vector<cv::Point3f> all = board.objectPoints();
+  std::vector<std::vector<cv::Point3f>> object_points;
   std::vector<std::vector<cv::Point2f>> image_points;
+  object_points.reserve(views.size());
   image_points.reserve(views.size());
-  for (const auto& v : views) image_points.push_back(v.image_points);
+  for (const auto& v : views) {
+    object_points.push_back(viewObjectPoints(v, all));
+    image_points.push_back(v.image_points);
+  }
 
   // Identity start: with CALIB_FIX_ASPECT_RATIO OpenCV keeps the ratio fx/fy of this matrix (1).
   cv::Mat K = cv::Mat::eye(3, 3, CV_64F);
@@ -193,8 +258,8 @@ CameraCalibrationResult calibrateCamera(const std::vector<ViewObservation>& view
     ViewResult v;
     v.name = views[i].name;
     v.T_cam_board = poseFromRvecTvec(rvecs[i], tvecs[i]);
-    v.rms_px =
-        residuals(object, views[i].image_points, rvecs[i], tvecs[i], K64, D64, &v.residuals_px);
+    v.rms_px = residuals(object_points[i], views[i].image_points, rvecs[i], tvecs[i], K64, D64,
+                         &v.residuals_px);
     sum_sq += v.rms_px * v.rms_px * static_cast<double>(v.residuals_px.size());
     count += v.residuals_px.size();
     r.views.push_back(std::move(v));
@@ -247,7 +312,7 @@ CrossValidation leaveOneOut(const std::vector<ViewObservation>& views, const Boa
         "leaveOneOut: need at least 4 views (3 to calibrate, 1 held out)"
         ", got " +
         std::to_string(views.size()));
-  const std::vector<cv::Point3f> object = board.objectPoints();
+  const std::vector<cv::Point3f> all = board.objectPoints();
   CrossValidation cvr;
   for (size_t i = 0; i < views.size(); ++i) {
     std::vector<ViewObservation> train;
@@ -255,6 +320,7 @@ CrossValidation leaveOneOut(const std::vector<ViewObservation>& views, const Boa
       if (k != i) train.push_back(views[k]);
     const CameraCalibrationResult calib = calibrateCamera(train, board, image_size, flags);
     const cv::Mat K = calib.model.cameraMatrix(), D = calib.model.distCoeffs();
+    const std::vector<cv::Point3f> object = viewObjectPoints(views[i], all);
     cv::Mat rvec, tvec;
     if (!cv::solvePnP(object, views[i].image_points, K, D, rvec, tvec, false,
                       cv::SOLVEPNP_ITERATIVE))

@@ -22,15 +22,18 @@ struct CalibrationFlags {
 };
 
 struct ViewObservation {
-  std::string name;                       // image file name or other label used in messages
-  std::vector<cv::Point2f> image_points;  // board.pointCount() points, objectPoints() order
+  std::string name;  // image file name or other label used in messages
+  // board.pointCount() points in objectPoints() order, or, with `ids`, the points a view of part
+  // of the board found (ChArUco; Detection::points and ids).
+  std::vector<cv::Point2f> image_points;
+  std::vector<int> ids = {};  // index into objectPoints() of each point; empty = all, in order
 };
 
 struct ViewResult {
   std::string name;
   double rms_px = 0;
   Pose T_cam_board = Pose::Identity();
-  std::vector<cv::Point2f> residuals_px;  // observed - projected, per point
+  std::vector<cv::Point2f> residuals_px;  // observed - projected, per point of the view
 };
 
 struct CoverageRange {
@@ -47,7 +50,9 @@ struct CoverageRange {
 //   size = sqrt(A / (width * height))
 //   skew = min(1, 2 * |pi/2 - angle of Q at its second corner (end of the first row)|), exactly
 //          ROS's _calculate_skew (angle between the first-row edge and the last-column edge)
-// The ranges are min / max over the views.
+// The ranges are min / max over the views. A view of part of a board (with ids) uses the quad of
+// the whole board's outer corners mapped by the homography of its points, and the mean of the
+// points it has.
 struct Coverage {
   double cell_fraction = 0;      // fraction of a 10x8 grid of image cells with >= 1 point
   std::vector<int> cell_counts;  // 80 entries row-major, 10 columns x 8 rows: points per cell
@@ -58,7 +63,8 @@ inline constexpr int kCoverageCols = 10;
 inline constexpr int kCoverageRows = 8;
 
 // Throws std::invalid_argument for a non-positive image size or a view with the wrong number
-// of points. Views with points outside the image count in the nearest border cell.
+// of points (or ids that do not match them). Views with points outside the image count in the
+// nearest border cell.
 Coverage computeCoverage(const std::vector<ViewObservation>& views, const BoardSpec& board,
                          cv::Size image_size);
 
@@ -72,9 +78,9 @@ struct CameraCalibrationResult {
   CalibrationFlags flags;
 };
 
-// Calibrates from >= 3 views, each with exactly board.pointCount() points (else
-// std::invalid_argument naming the view). Throws std::runtime_error when OpenCV fails or the
-// result is not finite.
+// Calibrates from >= 3 views, each with exactly board.pointCount() points, or with ids and at
+// least 6 points (else std::invalid_argument naming the view). Throws std::runtime_error when
+// OpenCV fails or the result is not finite.
 CameraCalibrationResult calibrateCamera(const std::vector<ViewObservation>& views,
                                         const BoardSpec& board, cv::Size image_size,
                                         const CalibrationFlags& flags);

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
+#include "core/camera/charuco.h"
 #include "core/camera/chessboard_search.h"
 #include "core/camera/circle_grid.h"
 
@@ -125,6 +126,7 @@ cv::Mat toGray8(const cv::Mat& image) {
 Detection detectBoard(const cv::Mat& image, const BoardSpec& board, ChessboardDetector detector) {
   board.check();
   const cv::Mat gray = toGray8(image);
+  if (board.type == BoardType::Charuco) return detectCharuco(gray, board);  // any part of it
   Detection d;
   std::vector<cv::Point2f> pts;
   if (board.type == BoardType::Chessboard) {

@@ -24,10 +24,11 @@ struct Detection {
   std::vector<cv::Point2f> points;
   // Index into BoardSpec::objectPoints() of each point; empty means every point, in order.
   std::vector<int> ids;
-  std::string method;  // "sb+subpix", "sb", "classic" or "circles"; empty when not found
+  // "sb+subpix", "sb", "classic", "circles" or "charuco"; empty when not found
+  std::string method;
   // True when the board's own pattern fixes which end is point 0, so T_cam_board is the same
   // physical frame in every image (needed by hand-eye calibration): chessboards with cols + rows
-  // odd, and asymmetric circle grids.
+  // odd, asymmetric circle grids and ChArUco boards.
   bool orientation_unique = false;
 };
 
@@ -48,6 +49,9 @@ cv::Mat toGray8(const cv::Mat& image);
 // y in [0, square]) is dark. For other chessboards and symmetric circle grids the 180-degree
 // ambiguity remains (which end is point 0 is OpenCV's choice; orientation_unique is false).
 // Asymmetric grids keep OpenCV's order (their layout fixes the orientation).
+// ChArUco boards (core/camera/charuco.h; `detector` is not used) give the corners they find, with
+// ids, when at least kCharucoMinCorners of them not on one line are found: the board may leave
+// the image or be partly covered. Their frame is fixed by the markers, z away from the camera.
 Detection detectBoard(const cv::Mat& image, const BoardSpec& board,
                       ChessboardDetector detector = ChessboardDetector::Auto);
 

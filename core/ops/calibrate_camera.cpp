@@ -68,7 +68,8 @@ CalibrateCameraResult calibrateCameraFromImages(const CalibrateCameraOptions& o,
       r.rejected.push_back({file.string(), "board " + o.board.toString() + " not found"});
       continue;
     }
-    observations.push_back({file.string(), det.points});
+    // A ChArUco view may see part of the board: its points come with their ids.
+    observations.push_back({file.string(), det.points, det.ids});
     r.used_files.push_back(file.string());
   }
   if (observations.size() < 3)

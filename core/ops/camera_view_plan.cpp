@@ -33,7 +33,8 @@ Eigen::Vector2d centreOf(const BoardSpec& b, const std::vector<cv::Point2f>& c) 
 
 // sqrt(area) of the quad of the outer corners, px.
 double sizeOf(const BoardSpec& b, const std::vector<cv::Point2f>& c) {
-  const cv::Point2f q[4] = {c[0], c[b.cols - 1], c[c.size() - 1], c[(b.rows - 1) * b.cols]};
+  const int cols = b.pointCols(), rows = b.pointRows();
+  const cv::Point2f q[4] = {c[0], c[cols - 1], c[c.size() - 1], c[(rows - 1) * cols]};
   double area = 0;
   for (int i = 0; i < 4; ++i) area += q[i].x * q[(i + 1) % 4].y - q[(i + 1) % 4].x * q[i].y;
   return std::sqrt(std::abs(area) / 2);
@@ -50,8 +51,8 @@ void requireDetected(const BoardSpec& b, const std::vector<cv::Point2f>& c,
 // detector needs around it, as 8 points (corners and edge midpoints).
 std::vector<cv::Point2f> boardOutline(const BoardSpec& b) {
   const double s = b.spacing_mm;
-  double x1 = (b.cols - 1) * s, y1 = (b.rows - 1) * s, pad = 0.8 * s;
-  if (b.type == BoardType::Chessboard) pad = 1.25 * s;
+  double x1 = (b.pointCols() - 1) * s, y1 = (b.pointRows() - 1) * s, pad = 0.8 * s;
+  if (b.type == BoardType::Chessboard || b.type == BoardType::Charuco) pad = 1.25 * s;
   if (b.type == BoardType::AsymmetricCircles) x1 = (2.0 * (b.cols - 1) + (b.rows > 1)) * s;
   const double x0 = -pad, y0 = -pad;
   x1 += pad;

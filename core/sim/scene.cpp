@@ -5,8 +5,39 @@
 #include <cmath>
 #include <limits>
 
+#include "core/camera/charuco.h"
+
 namespace stria::sim {
 namespace {
+
+// A ChArUco board: squares (sx, sy) over [0, cols) x [0, rows) from the local (-s, -s); the
+// top-left square dark; markers in the white squares. Each square gets `per_square` ids: the
+// square itself (dark squares), or 4 white strips around the marker plus its cells.
+Region charucoRegion(const Surface& s, double x, double y) {
+  const double fx = std::floor(x / s.spacing) + 1, fy = std::floor(y / s.spacing) + 1;
+  if (fx < 0 || fy < 0 || fx > s.cols - 1 || fy > s.rows - 1) return {0, s.albedo};  // margin
+  const int sx = static_cast<int>(fx), sy = static_cast<int>(fy);
+  const int n = s.marker_cells + 2;
+  const int64_t per_square = 5 + static_cast<int64_t>(n) * n;
+  const int64_t base = 1 + (static_cast<int64_t>(sy) * s.cols + sx) * per_square;
+  if ((sx + sy) % 2 == 0) return {base, s.dark_albedo};
+  // Position in the white square and in its marker.
+  const double u = x - (sx - 1) * s.spacing, v = y - (sy - 1) * s.spacing;
+  const double d = 0.5 * (s.spacing - s.marker);
+  if (v < d) return {base + 1, s.albedo};
+  if (v >= d + s.marker) return {base + 2, s.albedo};
+  if (u < d) return {base + 3, s.albedo};
+  if (u >= d + s.marker) return {base + 4, s.albedo};
+  const double cell = s.marker / n;
+  const int c = std::clamp(static_cast<int>(std::floor((u - d) / cell)), 0, n - 1);
+  const int r = std::clamp(static_cast<int>(std::floor((v - d) / cell)), 0, n - 1);
+  const int64_t id = base + 5 + static_cast<int64_t>(r) * n + c;
+  if (r == 0 || c == 0 || r == n - 1 || c == n - 1) return {id, s.dark_albedo};  // border
+  const size_t marker = static_cast<size_t>((sy * s.cols + sx) / 2);
+  const size_t bits = static_cast<size_t>(s.marker_cells) * static_cast<size_t>(s.marker_cells);
+  const size_t bit = marker * bits + static_cast<size_t>(r - 1) * s.marker_cells + (c - 1);
+  return {id, bit < s.marker_bits.size() && s.marker_bits[bit] ? s.albedo : s.dark_albedo};
+}
 
 int64_t circleIndexNear(const Surface& s, double x, double y, double* dist) {
   // Check the grid positions around (x, y); grids are small, so a 3x3 neighbourhood is enough.
@@ -65,6 +96,8 @@ Region patternRegion(const Surface& s, double x, double y) {
       const bool dark = ((cx + cy) % 2 + 2) % 2 == 0;  // the corner squares are dark
       return {1 + (cy + 1) * (s.cols + 2) + (cx + 1), dark ? s.dark_albedo : s.albedo};
     }
+    case Pattern::Charuco:
+      return charucoRegion(s, x, y);
     case Pattern::Circles:
     case Pattern::AsymmetricCircles: {
       double d = 0;
@@ -99,6 +132,20 @@ Surface boardSurface(const SimBoard& board, const Pose& T_cam_board) {
     y0 = -s.spacing;
     x1 = s.cols * s.spacing;
     y1 = s.rows * s.spacing;
+  } else if (board.spec.type == BoardType::Charuco) {
+    s.pattern = Pattern::Charuco;
+    s.marker = board.spec.marker_mm;
+    const int markers = s.cols * s.rows / 2;
+    for (int id = 0; id < markers; ++id) {
+      const cv::Mat bits = charucoMarkerBits(board.spec, id);
+      s.marker_cells = bits.rows;
+      for (int r = 0; r < bits.rows; ++r)
+        for (int c = 0; c < bits.cols; ++c) s.marker_bits.push_back(bits.at<uint8_t>(r, c) ? 1 : 0);
+    }
+    x0 = -s.spacing;
+    y0 = -s.spacing;
+    x1 = (s.cols - 1) * s.spacing;
+    y1 = (s.rows - 1) * s.spacing;
   } else {
     s.pattern =
         board.spec.type == BoardType::Circles ? Pattern::Circles : Pattern::AsymmetricCircles;

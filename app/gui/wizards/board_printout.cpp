@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/camera/charuco.h"
+
 namespace stria::gui {
 namespace {
 
@@ -27,6 +29,8 @@ QRectF patternBounds(const BoardSpec& b) {
   switch (b.type) {
     case BoardType::Chessboard:
       return QRectF(QPointF(-s, -s), QPointF(b.cols * s, b.rows * s));
+    case BoardType::Charuco:  // cols x rows squares, inner corner 0 at the origin
+      return QRectF(QPointF(-s, -s), QPointF((b.cols - 1) * s, (b.rows - 1) * s));
     case BoardType::Circles: {
       const double r = circleRadius(b);
       return QRectF(QPointF(-r, -r), QPointF((b.cols - 1) * s + r, (b.rows - 1) * s + r));
@@ -63,12 +67,13 @@ QString specCaption(const BoardSpec& b) {
   const QString spacing = QString::number(b.spacing_mm, 'g', 6);
   switch (b.type) {
     case BoardType::Chessboard:
+    case BoardType::Charuco:  // the spec names the markers; the points are the inner corners
       return QCoreApplication::translate(
                  "stria::gui::BoardPrintout",
                  "Stria calibration board %1: %2 x %3 inner corners, %4 mm squares")
           .arg(spec)
-          .arg(b.cols)
-          .arg(b.rows)
+          .arg(b.pointCols())
+          .arg(b.pointRows())
           .arg(spacing);
     case BoardType::Circles:
       return QCoreApplication::translate("stria::gui::BoardPrintout",
@@ -125,6 +130,34 @@ void paintPrintout(QPainter& p, const BoardSpec& b) {
   paintCaption(p, b, QPointF(0, plate.size_mm.height()), printoutSize(b).width());
 }
 
+// A ChArUco board as OpenCV's CharucoBoard::draw lays it out (core/camera/charuco.h), in
+// vectors: square (sx, sy) covers [(sx - 1) s, sx s] x [(sy - 1) s, sy s], dark when sx + sy is
+// even; marker id k (row by row over the white squares) centred in its square, a black border of
+// one cell around the dictionary's bits. The virtual rig renders the same layout.
+void paintCharuco(QPainter& p, const BoardSpec& b) {
+  const double s = b.spacing_mm, m = b.marker_mm, d = 0.5 * (s - m);
+  int marker = 0;
+  for (int sy = 0; sy < b.rows; ++sy)
+    for (int sx = 0; sx < b.cols; ++sx) {
+      const QPointF corner((sx - 1) * s, (sy - 1) * s);
+      if ((sx + sy) % 2 == 0) {
+        p.drawRect(QRectF(corner, QSizeF(s, s)));
+        continue;
+      }
+      const cv::Mat bits = charucoMarkerBits(b, marker++);
+      const double cell = m / (bits.rows + 2);
+      const QPointF origin = corner + QPointF(d, d);
+      p.drawRect(QRectF(origin, QSizeF(m, m)));
+      p.setBrush(Qt::white);
+      for (int r = 0; r < bits.rows; ++r)
+        for (int c = 0; c < bits.cols; ++c)
+          if (bits.at<uint8_t>(r, c))
+            p.drawRect(
+                QRectF(origin + QPointF((c + 1) * cell, (r + 1) * cell), QSizeF(cell, cell)));
+      p.setBrush(Qt::black);
+    }
+}
+
 }  // namespace
 
 BoardPlate boardPlate(const BoardSpec& b) {
@@ -150,6 +183,8 @@ void paintBoardPlate(QPainter& p, const BoardSpec& b) {
     for (int j = -1; j < b.rows; ++j)
       for (int i = -1; i < b.cols; ++i)
         if (((i + j) % 2 + 2) % 2 == 0) p.drawRect(QRectF(i * s, j * s, s, s));
+  } else if (b.type == BoardType::Charuco) {
+    paintCharuco(p, b);
   } else {
     p.setRenderHint(QPainter::Antialiasing, true);
     const double r = circleRadius(b);

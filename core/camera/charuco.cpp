@@ -1,0 +1,162 @@
+#include "core/camera/charuco.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <opencv2/aruco.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+namespace stria {
+
+namespace {
+
+cv::Ptr<cv::aruco::Dictionary> dictionaryOf(const BoardSpec& board) {
+  if (board.type != BoardType::Charuco)
+    throw std::invalid_argument("board " + board.toString() + " is not a ChArUco board");
+  board.check();
+  return cv::aruco::getPredefinedDictionary(findCharucoDictionary(board.dictionary)->opencv_id);
+}
+
+// True when the points' board positions span a plane (not all on one line).
+bool spansPlane(const std::vector<cv::Point3f>& all, const std::vector<int>& ids, double square) {
+  double mx = 0, my = 0;
+  for (int id : ids) {
+    mx += all[static_cast<size_t>(id)].x;
+    my += all[static_cast<size_t>(id)].y;
+  }
+  const double n = static_cast<double>(ids.size());
+  mx /= n;
+  my /= n;
+  double sxx = 0, syy = 0, sxy = 0;
+  for (int id : ids) {
+    const double dx = all[static_cast<size_t>(id)].x - mx, dy = all[static_cast<size_t>(id)].y - my;
+    sxx += dx * dx;
+    syy += dy * dy;
+    sxy += dx * dy;
+  }
+  sxx /= n;
+  syy /= n;
+  sxy /= n;
+  const double min_eig =
+      0.5 * (sxx + syy) - std::sqrt(0.25 * (sxx - syy) * (sxx - syy) + sxy * sxy);
+  return min_eig > 0.01 * square * square;
+}
+
+}  // namespace
+
+cv::Ptr<cv::aruco::CharucoBoard> openCVCharucoBoard(const BoardSpec& board) {
+  const auto dict = dictionaryOf(board);
+  return cv::aruco::CharucoBoard::create(board.cols, board.rows,
+                                         static_cast<float>(board.spacing_mm),
+                                         static_cast<float>(board.marker_mm), dict);
+}
+
+cv::Mat charucoMarkerBits(const BoardSpec& board, int marker_id) {
+  const auto dict = dictionaryOf(board);
+  if (marker_id < 0 || marker_id >= dict->bytesList.rows)
+    throw std::invalid_argument("charuco: marker id " + std::to_string(marker_id) +
+                                " outside dictionary " + board.dictionary);
+  return cv::aruco::Dictionary::getBitsFromByteList(
+      dict->bytesList.rowRange(marker_id, marker_id + 1), dict->markerSize);
+}
+
+Detection detectCharuco(const cv::Mat& gray, const BoardSpec& board,
+                        const CharucoDetectOptions& options) {
+  if (gray.empty() || gray.type() != CV_8UC1)
+    throw std::invalid_argument("detectCharuco: expected an 8-bit gray image");
+  const cv::Ptr<cv::aruco::CharucoBoard> cv_board = openCVCharucoBoard(board);
+  Detection d;
+  auto params = cv::aruco::DetectorParameters::create();
+  // Marker corners refined in a small window: a marker's corner is only the white margin away
+  // from the dark squares' edges, and OpenCV's default window (5) reaches them (the corners'
+  // starting points below were then 1.5-2.7 px off on tilted renders; with 2, within 0.25 px).
+  params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  params->cornerRefinementWinSize = 2;
+  std::vector<std::vector<cv::Point2f>> marker_corners, rejected;
+  std::vector<int> marker_ids;
+  cv::aruco::detectMarkers(gray, cv_board->dictionary, marker_corners, marker_ids, params,
+                           rejected);
+  if (options.refine_markers && !marker_ids.empty())
+    cv::aruco::refineDetectedMarkers(gray, cv_board, marker_corners, marker_ids, rejected,
+                                     cv::noArray(), cv::noArray(), 10.f, 3.f, true, cv::noArray(),
+                                     params);
+  if (marker_ids.empty()) return d;
+  // Which corners: OpenCV's choice (both markers beside a corner found).
+  std::vector<cv::Point2f> cv_corners;
+  std::vector<int> cv_ids;
+  cv::aruco::interpolateCornersCharuco(marker_corners, marker_ids, gray, cv_board, cv_corners,
+                                       cv_ids);
+  if (static_cast<int>(cv_ids.size()) < kCharucoMinCorners) return d;
+
+  std::vector<int> marker_index(cv_board->ids.size(), -1);  // board marker -> detection
+  for (size_t m = 0; m < marker_ids.size(); ++m)
+    if (marker_ids[m] >= 0 && marker_ids[m] < static_cast<int>(marker_index.size()))
+      marker_index[static_cast<size_t>(marker_ids[m])] = static_cast<int>(m);
+  const double margin = 0.5 * (board.spacing_mm - board.marker_mm);
+  std::vector<size_t> order(cv_ids.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return cv_ids[a] < cv_ids[b]; });
+  for (size_t k : order) {
+    const int id = cv_ids[k];
+    cv::Point2f p = cv_corners[k];
+    if (options.subpix) {
+      // OpenCV's corner comes from its own cornerSubPix, whose window can reach the corners of
+      // the markers beside it when the white margin is a few pixels wide (seen: 4-7 px off on
+      // tilted renders, 0.7 px RMS). Start instead from the homography of the two markers beside
+      // the corner and refine in a window that stays inside the margin's clean X junction.
+      std::vector<cv::Point2f> board_xy, image_xy;
+      for (int marker : cv_board->nearestMarkerIdx[static_cast<size_t>(id)]) {
+        const int m = marker_index[static_cast<size_t>(marker)];
+        if (m < 0) continue;
+        for (int c = 0; c < 4; ++c) {
+          const cv::Point3f& o =
+              cv_board->objPoints[static_cast<size_t>(marker)][static_cast<size_t>(c)];
+          board_xy.emplace_back(o.x, o.y);
+          image_xy.push_back(marker_corners[static_cast<size_t>(m)][static_cast<size_t>(c)]);
+        }
+      }
+      if (board_xy.size() < 8) continue;
+      const cv::Mat H = cv::findHomography(board_xy, image_xy, 0);
+      if (H.empty()) continue;
+      const cv::Point3f& c3 = cv_board->chessboardCorners[static_cast<size_t>(id)];
+      const cv::Point2f c(c3.x, c3.y);
+      const float mg = static_cast<float>(margin);
+      std::vector<cv::Point2f> around{c, c + cv::Point2f(mg, 0), c - cv::Point2f(mg, 0),
+                                      c + cv::Point2f(0, mg), c - cv::Point2f(0, mg)},
+          mapped;
+      cv::perspectiveTransform(around, mapped, H);
+      double margin_px = std::numeric_limits<double>::infinity();
+      for (size_t i = 1; i < mapped.size(); ++i)
+        margin_px = std::min(margin_px, cv::norm(mapped[i] - mapped[0]));
+      const int half = std::min(11, static_cast<int>(0.6 * margin_px));
+      if (half < 2) continue;
+      p = mapped[0];
+      if (p.x < half + 1 || p.y < half + 1 || p.x > gray.cols - half - 2 ||
+          p.y > gray.rows - half - 2)
+        continue;
+      std::vector<cv::Point2f> one{p};
+      cv::cornerSubPix(
+          gray, one, cv::Size(half, half), cv::Size(-1, -1),
+          cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-4));
+      // A corner that runs off (the estimate was poor or the junction is not clean) is left out.
+      if (cv::norm(one[0] - p) > 0.5 * half) continue;
+      p = one[0];
+    }
+    d.ids.push_back(id);
+    d.points.push_back(p);
+  }
+  if (static_cast<int>(d.ids.size()) < kCharucoMinCorners ||
+      !spansPlane(board.objectPoints(), d.ids, board.spacing_mm)) {
+    d.ids.clear();
+    d.points.clear();
+    return d;
+  }
+  d.found = true;
+  d.method = "charuco";
+  d.orientation_unique = true;
+  return d;
+}
+
+}  // namespace stria
