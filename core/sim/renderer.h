@@ -22,9 +22,17 @@ struct LaserSheet {
   double power = 1.0;
 };
 
+namespace render {
+struct TileGrid;
+}
+
 class Renderer {
  public:
-  explicit Renderer(const SimCamera& camera);
+  // `threads`: how many threads each frame uses; 0 (the default) follows OpenCV's setting
+  // (cv::getNumThreads()). The images do not depend on it.
+  explicit Renderer(const SimCamera& camera, int threads = 0);
+  void setThreads(int threads) { threads_ = threads; }
+  int threads() const;  // the number in use now
 
   // Noise-free scene radiance (CV_32F, 1 = white surface facing the light), before blur.
   cv::Mat renderRadiance(const Scene& scene, const LaserSheet* laser = nullptr) const;
@@ -38,11 +46,14 @@ class Renderer {
 
   const SimCamera& camera() const { return camera_; }
   const std::vector<Eigen::Vector2d>& cornerRays() const { return corner_rays_; }
+  const render::TileGrid& tiles() const { return *tiles_; }
 
  private:
   SimCamera camera_;
+  int threads_ = 0;
   // Undistorted normalized (x, y) of every pixel corner: (width + 1) x (height + 1), row-major.
   std::vector<Eigen::Vector2d> corner_rays_;
+  std::shared_ptr<const render::TileGrid> tiles_;  // the image's tiles and their ray bounds
 };
 
 // A scene that does not move, rendered once; laser sheets are then added per frame by
@@ -50,6 +61,14 @@ class Renderer {
 class StaticScene {
  public:
   StaticScene(const Renderer& renderer, Scene scene);
+  // The same, reusing what `previous` (rendered by the same renderer) already shows: every image
+  // tile whose surfaces did not change (the same surfaces, bit for bit, in the same order) is
+  // copied, not rendered again. After a robot move only the tiles the board covers, or covered,
+  // are rendered. The result is identical to StaticScene(renderer, scene).
+  StaticScene(const Renderer& renderer, Scene scene, const StaticScene& previous);
+  // Tiles rendered (not copied from a previous scene) and tiles in all.
+  int tilesRendered() const;
+  int tilesTotal() const;
   const cv::Mat& baseRadiance() const;
   cv::Mat radiance(const LaserSheet& laser) const;
 

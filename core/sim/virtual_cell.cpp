@@ -159,9 +159,12 @@ class VirtualCell::VirtualCamera : public Camera {
     (void)q;
     const double taken_s = hostSeconds();
     const bool board = s.board_mounted;
-    std::optional<StaticScene> scene;  // shares the prepared scene when nothing moved
+    std::optional<StaticScene> scene;     // shares the prepared scene when nothing moved
+    std::optional<StaticScene> previous;  // else renders only the tiles that changed
     if (s.cached_scene && s.cached_board == board && s.cached_flange.isApprox(T_base_flange, 1e-12))
       scene = *s.cached_scene;
+    else
+      previous = s.cached_scene;
     LaserSheet sheet = s.sheet;
     sheet.power *= s.laser_power;
     const bool laser = s.laser_on;
@@ -178,7 +181,11 @@ class VirtualCell::VirtualCamera : public Camera {
         surfaces.surfaces.push_back(
             boardSurface(s.rig.board, T_cam_base * T_base_flange * s.rig.robot.T_flange_board));
       for (const auto& obj : s.rig.objects) addObjectSurfaces(obj, T_cam_base, surfaces);
-      scene.emplace(s.renderer, std::move(surfaces));
+      // Only what moved (the board) is rendered again: tiles without it are copied.
+      if (previous)
+        scene.emplace(s.renderer, std::move(surfaces), *previous);
+      else
+        scene.emplace(s.renderer, std::move(surfaces));
       lock.lock();
       s.cached_scene = *scene;
       s.cached_flange = T_base_flange;
