@@ -27,6 +27,7 @@ int runBenchStripe(Args& args);
 int runScan(Args& args);
 int runBenchScan(Args& args);
 int runBenchDetect(Args& args);
+int runBenchRender(Args& args);
 int runExportCamera(Args& args);
 int runImportCamera(Args& args);
 int runCalibrateHandEye(Args& args);
