@@ -8,10 +8,11 @@ add_custom_target(stria_translations DEPENDS ${STRIA_QM_FILES})
 set(STRIA_QM_FILES ${STRIA_QM_FILES} PARENT_SCOPE)
 set(STRIA_QM_DIR "${CMAKE_CURRENT_BINARY_DIR}" PARENT_SCOPE)
 
-# Refreshes the .ts files from the tr() strings in app/ and widgets/ (keeps existing translations).
+# Refreshes the .ts files from the tr() strings in app/ and widgets/, and the labels of the
+# product tables in core marked with QT_TRANSLATE_NOOP (keeps existing translations).
 find_program(STRIA_LUPDATE NAMES lupdate lupdate-qt5 HINTS /usr/lib/qt5/bin)
 if(STRIA_LUPDATE)
   add_custom_target(update_translations
-    COMMAND "${STRIA_LUPDATE}" -I "${CMAKE_SOURCE_DIR}" -locations relative -no-obsolete "${CMAKE_SOURCE_DIR}/app" "${CMAKE_SOURCE_DIR}/widgets" -ts ${STRIA_TS_FILES}
+    COMMAND "${STRIA_LUPDATE}" -I "${CMAKE_SOURCE_DIR}" -locations relative -no-obsolete "${CMAKE_SOURCE_DIR}/app" "${CMAKE_SOURCE_DIR}/widgets" "${CMAKE_SOURCE_DIR}/core/handeye/methods.cpp" -ts ${STRIA_TS_FILES}
     WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}" VERBATIM)
 endif()

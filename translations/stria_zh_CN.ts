@@ -20,7 +20,7 @@
 <context>
     <name>stria::gui::BoardPrintout</name>
     <message>
-        <location filename="../app/gui/wizards/board_printout.cpp" line="+66"/>
+        <location filename="../app/gui/wizards/board_printout.cpp" line="+71"/>
         <source>Stria calibration board %1: %2 x %3 inner corners, %4 mm squares</source>
         <translation>Stria 标定板 %1：%2 × %3 个内角点，方格边长 %4 mm</translation>
     </message>
@@ -40,7 +40,7 @@
         <translation>校验标尺：实测必须为 100 mm。请按 100% 比例打印（不要选“适合页面”）。</translation>
     </message>
     <message>
-        <location line="+100"/>
+        <location line="+130"/>
         <source>Print at 100 % scale; the check bar must measure 100 mm.</source>
         <translation>请按 100% 比例打印；校验标尺必须实测为 100 mm。</translation>
     </message>
@@ -216,7 +216,7 @@
         <translation>不是可用的标定板</translation>
     </message>
     <message numerus="yes">
-        <location line="+10"/>
+        <location line="+11"/>
         <source>Resume from session (%n view(s) on disk are listed and used)</source>
         <translation>
             <numerusform>从会话继续（列出并使用磁盘上的 %n 个视图）</numerusform>
@@ -323,7 +323,7 @@
 <context>
     <name>stria::gui::CameraCapturePage</name>
     <message>
-        <location filename="../app/gui/wizards/camera_capture_page.cpp" line="+35"/>
+        <location filename="../app/gui/wizards/camera_capture_page.cpp" line="+37"/>
         <source>Capture views</source>
         <translation>采集视图</translation>
     </message>
@@ -721,7 +721,7 @@ Allow robot motion for this wizard?</source>
 <context>
     <name>stria::gui::CameraSolvePage</name>
     <message>
-        <location filename="../app/gui/wizards/camera_solve_page.cpp" line="+19"/>
+        <location filename="../app/gui/wizards/camera_solve_page.cpp" line="+20"/>
         <location line="+20"/>
         <source>Solve</source>
         <translation>求解</translation>
@@ -836,17 +836,17 @@ Allow robot motion for this wizard?</source>
     </message>
     <message>
         <location line="-30"/>
-        <location line="+13"/>
+        <location line="+12"/>
         <source>Delete views</source>
         <translation>删除视图</translation>
     </message>
     <message>
-        <location line="-12"/>
+        <location line="-11"/>
         <source>Move %1 to %2? (Undo delete brings them back.)</source>
         <translation>将 %1 移到 %2？（“撤销删除”可恢复。）</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+17"/>
         <source>Moved %1 to %2</source>
         <translation>已将 %1 移到 %2</translation>
     </message>
@@ -1663,7 +1663,7 @@ Move now?</source>
 <context>
     <name>stria::gui::GalvoCapturePage</name>
     <message>
-        <location filename="../app/gui/wizards/galvo_capture_page.cpp" line="+28"/>
+        <location filename="../app/gui/wizards/galvo_capture_page.cpp" line="+29"/>
         <source>Galvo calibration: capture board poses</source>
         <translation>振镜标定：采集标定板位姿</translation>
     </message>
@@ -1823,7 +1823,7 @@ Move now?</source>
         <translation>振镜向导：采集失败：%1</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>%1 moved to %2</source>
         <translation>%1 已移到 %2</translation>
     </message>
@@ -2159,7 +2159,7 @@ Move now?</source>
         <translation>振镜标定未保存：%1</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+3"/>
         <source>nothing to save: solve first.</source>
         <translation>没有可保存的内容：请先求解。</translation>
     </message>
@@ -2169,7 +2169,7 @@ Move now?</source>
         <translation>未选择标定文件。</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+15"/>
         <source>Saved the galvo section to &apos;%1&apos;.</source>
         <translation>已将振镜部分保存到“%1”。</translation>
     </message>
@@ -2433,7 +2433,7 @@ Move now?</source>
         <translation>没有相机标定：请先标定相机。</translation>
     </message>
     <message>
-        <location line="+32"/>
+        <location line="+28"/>
         <source>Solving from &apos;%1&apos;...</source>
         <translation>正在根据“%1”求解...</translation>
     </message>
@@ -2443,7 +2443,7 @@ Move now?</source>
         <translation>振镜标定：正在根据 %1 求解</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+15"/>
         <source>Solved in %1 s: %2 model, %3 voltages from %4 board poses, RMS %5 mm. Next shows the results.</source>
         <translation>求解用时 %1 s：%2模型，来自 %4 个标定板位姿的 %3 个电压，RMS %5 mm。点击“下一步”查看结果。</translation>
     </message>
@@ -2476,7 +2476,7 @@ Move now?</source>
 <context>
     <name>stria::gui::GalvoWizard</name>
     <message>
-        <location filename="../app/gui/wizards/galvo_wizard.cpp" line="+16"/>
+        <location filename="../app/gui/wizards/galvo_wizard.cpp" line="+14"/>
         <source>Galvo (laser plane) calibration</source>
         <translation>振镜（激光平面）标定</translation>
     </message>
@@ -2527,7 +2527,7 @@ Move now?</source>
 <context>
     <name>stria::gui::HandEyeCapturePage</name>
     <message>
-        <location filename="../app/gui/wizards/handeye_capture_page.cpp" line="+30"/>
+        <location filename="../app/gui/wizards/handeye_capture_page.cpp" line="+31"/>
         <source>Hand-eye and tool: poses</source>
         <translation>手眼与工具：位姿</translation>
     </message>
@@ -2777,7 +2777,7 @@ Move the robot?</source>
         <translation>依次移动到各规划位姿</translation>
     </message>
     <message>
-        <location line="+86"/>
+        <location line="+87"/>
         <source>%1: board %2.</source>
         <translation>%1：标定板 %2。</translation>
     </message>
@@ -2787,7 +2787,7 @@ Move the robot?</source>
         <translation>%1：%2（保留在磁盘上；不使用）。</translation>
     </message>
     <message>
-        <location line="-433"/>
+        <location line="-434"/>
         <source>fewer than 3 captures show the board</source>
         <translation>能看到标定板的采集少于 3 次</translation>
     </message>
@@ -2842,7 +2842,7 @@ Move the robot?</source>
         <translation>已采集 %1；正在其中查找标定板...</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>%1 shows no board: moved to %2.</source>
         <translation>%1 中没有标定板：已移到 %2。</translation>
     </message>
@@ -2862,7 +2862,7 @@ Move the robot?</source>
         <translation>请等待机器人运动和采集完成后再删除。</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>%1 moved to %2.</source>
         <translation>%1 已移到 %2。</translation>
     </message>
@@ -3259,7 +3259,7 @@ Move the robot?</source>
         <translation>没有可保存的内容：请先求解。</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+21"/>
         <source>Saved the handeye and tool sections to &apos;%1&apos;.</source>
         <translation>已将手眼和工具部分保存到“%1”。</translation>
     </message>
@@ -3277,7 +3277,7 @@ Move the robot?</source>
 <context>
     <name>stria::gui::HandEyeSetupPage</name>
     <message>
-        <location filename="../app/gui/wizards/handeye_setup_page.cpp" line="+54"/>
+        <location filename="../app/gui/wizards/handeye_setup_page.cpp" line="+55"/>
         <source>Hand-eye and tool: setup</source>
         <translation>手眼与工具：设置</translation>
     </message>
@@ -3457,7 +3457,7 @@ Move the robot?</source>
         <translation>未连接机器人：只能对会话中已有的采集数据求解。</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+41"/>
         <source>No tool frame: moved the session&apos;s mount drawing to &apos;%1&apos;.</source>
         <translation>不标定工具坐标系：已将会话中的安装图纸移到“%1”。</translation>
     </message>
@@ -3480,7 +3480,7 @@ Move the robot?</source>
 <context>
     <name>stria::gui::HandEyeSolvePage</name>
     <message>
-        <location filename="../app/gui/wizards/handeye_solve_page.cpp" line="+46"/>
+        <location filename="../app/gui/wizards/handeye_solve_page.cpp" line="+40"/>
         <source>Hand-eye and tool: solve</source>
         <translation>手眼与工具：求解</translation>
     </message>
@@ -3490,27 +3490,7 @@ Move the robot?</source>
         <translation>所有方法使用相同的采集数据。请选择要保存的解；优化解（对所有视图做角点重投影优化）通常最好。</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Linear (paper)</source>
-        <translation>线性（论文）</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>SHAH</source>
-        <translation>SHAH</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>LI</source>
-        <translation>LI</translation>
-    </message>
-    <message>
-        <location line="+0"/>
-        <source>Refined</source>
-        <translation>优化</translation>
-    </message>
-    <message>
-        <location line="+1"/>
+        <location line="+8"/>
         <source>Save</source>
         <translation>保存</translation>
     </message>
@@ -3545,9 +3525,9 @@ Move the robot?</source>
         <translation>重新求解</translation>
     </message>
     <message>
-        <location line="+35"/>
-        <source>Cannot create a temporary folder for the preview.</source>
-        <translation>无法为预览创建临时文件夹。</translation>
+        <location line="+39"/>
+        <source>No camera calibration: calibrate the camera first.</source>
+        <translation>没有相机标定：请先标定相机。</translation>
     </message>
     <message>
         <location line="+10"/>
@@ -3555,7 +3535,7 @@ Move the robot?</source>
         <translation>%1 中没有标定板：请在求解前于上一页将其删除。</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+21"/>
         <source>Solved with %1 poses in %2 s.</source>
         <translation>已用 %1 个位姿求解，耗时 %2 s。</translation>
     </message>
@@ -3580,7 +3560,7 @@ Move the robot?</source>
         <translation>正在求解（已保存 %1 个）...</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+43"/>
         <source>Eye-to-hand: X = T_base_cam, Y = T_flange_board.</source>
         <translation>眼在手外（eye-to-hand）：X = T_base_cam，Y = T_flange_board。</translation>
     </message>
@@ -4864,17 +4844,17 @@ Cloud: %6</source>
         <translation>清除选点</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>No cloud: scan first or open a cloud file (File &gt; Open cloud).</source>
         <translation>没有点云：请先扫描或打开点云文件（文件 &gt; 打开点云）。</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
         <source>Prism size: %1</source>
         <translation>棱柱尺寸：%1</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+15"/>
         <location line="+1"/>
         <source>Locate failed: %1</source>
         <translation>定位失败：%1</translation>
@@ -4897,7 +4877,7 @@ In base: %1, %2, %3 mm</source>
         <translation>警告：%1</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+22"/>
         <source>no hand-eye</source>
         <translation>无手眼标定</translation>
     </message>
@@ -5024,7 +5004,7 @@ In base: %1, %2, %3 mm</source>
 <context>
     <name>stria::gui::TeachPanel</name>
     <message>
-        <location filename="../app/gui/teach_panel.cpp" line="+35"/>
+        <location filename="../app/gui/teach_panel.cpp" line="+36"/>
         <source>point %1 is outside the cloud (%2 x %3 points)</source>
         <translation>点 %1 超出点云范围（%2 x %3 个点）</translation>
     </message>
@@ -5034,17 +5014,7 @@ In base: %1, %2, %3 mm</source>
         <translation>点云中的点 %1 无效（该处没有测量值）</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>the cloud is in frame &apos;%1&apos;; expected cam or base</source>
-        <translation>点云位于坐标系“%1”中；应为 cam 或 base</translation>
-    </message>
-    <message>
-        <location line="+5"/>
-        <source>the cloud is in the base frame but there is no hand-eye (eye-to-hand) calibration to place the camera</source>
-        <translation>点云位于基坐标系中，但没有手眼（eye-to-hand）标定来确定相机位置</translation>
-    </message>
-    <message>
-        <location line="+19"/>
+        <location line="+14"/>
         <source>pick (%1 points, rms %2 mm)</source>
         <translation>选点（%1 个点，rms %2 mm）</translation>
     </message>
@@ -5272,6 +5242,29 @@ In base: %1, %2, %3 mm</source>
         <location line="+40"/>
         <source>Session folder: %1</source>
         <translation>会话文件夹：%1</translation>
+    </message>
+</context>
+<context>
+    <name>stria::handeye</name>
+    <message>
+        <location filename="../core/handeye/methods.cpp" line="+11"/>
+        <source>Linear (paper)</source>
+        <translation>线性（论文）</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>SHAH</source>
+        <translation>SHAH</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>LI</source>
+        <translation>LI</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Refined</source>
+        <translation>优化</translation>
     </message>
 </context>
 <context>

@@ -1,9 +1,45 @@
 #include "app/cli/commands.h"
 
+#include <deque>
+#include <string>
+
+#include "core/galvo/galvo_model.h"
+#include "core/geometry/named_table.h"
+#include "core/handeye/methods.h"
+#include "core/handeye/problem.h"
+
 namespace stria::cli {
+namespace {
+
+// The help names the product's lists through placeholders filled from their tables
+// (core/geometry/named_table.h), so a new hand-eye method or galvo model shows up here without
+// an edit.
+const char* withProductLists(const char* text) {
+  static std::deque<std::string> expanded;  // stable addresses for the table's const char*
+  std::string s = text;
+  const std::pair<const char*, std::string> lists[] = {
+      {"{handeye_methods}", tableNames(handeye::methods())},
+      {"{handeye_setups}", tableNames(handeye::setups())},
+      {"{galvo_models}", tableNames(galvoModelTypes())},
+  };
+  bool changed = false;
+  for (const auto& [key, names] : lists)
+    for (size_t at; (at = s.find(key)) != std::string::npos; changed = true)
+      s.replace(at, std::string(key).size(), names);
+  if (!changed) return text;
+  expanded.push_back(std::move(s));
+  return expanded.back().c_str();
+}
+
+std::vector<Command> withProductLists(std::vector<Command> table) {
+  for (Command& c : table) c.help = withProductLists(c.help);
+  return table;
+}
+
+}  // namespace
 
 const std::vector<Command>& commands() {
-  static const std::vector<Command> table = {
+  static const std::vector<Command> table = withProductLists({
       {"gui", "start the workbench (the default when stria runs without arguments on a desktop)",
        "usage: stria gui [--rig RIG.yaml] [--project FILE.stria] [--session DIR]\n"
        "                 [--language en|zh_CN|system] [--tour DIR]\n"
@@ -23,7 +59,7 @@ const std::vector<Command>& commands() {
       {"demo", "run the method on the virtual rig and report its accuracy against the truth",
        "usage: stria demo [--rig RIG.yaml] [--seed N] [--views N] [--galvo-poses N]\n"
        "                  [--galvo-voltages N] [--scan-steps N] [--handeye-poses N]\n"
-       "                  [--galvo-model paper|mirror|auto]\n"
+       "                  [--galvo-model {galvo_models}|auto]\n"
        "                  [--no-positioning] [--no-loo] [--error-budget] [--work DIR] [--json]\n"
        "\n"
        "Renders a session from the virtual rig (default: the built-in paper rig), then from the\n"
@@ -131,7 +167,7 @@ const std::vector<Command>& commands() {
        runImportCamera},
       {"calibrate galvo", "calibrate the galvo's laser planes from a session's galvo captures",
        "usage: stria calibrate galvo --calib CALIB.yaml --session DIR --out CALIB.yaml\n"
-       "                             [--model paper|mirror|auto] [--quadratic] [--inlier-mm X]\n"
+       "                             [--model {galvo_models}|auto] [--quadratic] [--inlier-mm X]\n"
        "                             [--min-peak DN] [--model-jitter]\n"
        "                             [--channel red|green|blue|gray|auto] [--json]\n"
        "\n"
@@ -186,7 +222,7 @@ const std::vector<Command>& commands() {
        runCalibrateLaser},
       {"calibrate handeye", "hand-eye (T_base_cam, board on the flange) and tool frame, jointly",
        "usage: stria calibrate handeye (--session DIR --calib CALIB.yaml | --pairs FILE)\n"
-       "                 [--setup eye-to-hand|eye-in-hand] [--method linear|shah|li|refined]\n"
+       "                 [--setup {handeye_setups}] [--method {handeye_methods}]\n"
        "                 [--tool-board FILE] [--robust] [--cross-validate] --out CALIB.yaml\n"
        "                 [--json]\n"
        "\n"
@@ -435,7 +471,7 @@ const std::vector<Command>& commands() {
        runCaptureCamera},
       {"capture handeye", "capture hand-eye poses along the wizard's pose plan (real or virtual)",
        "usage: stria capture handeye --devices virtual|FILE --session DIR --calib CALIB.yaml\n"
-       "                             [--plan N] [--setup eye-to-hand|eye-in-hand] [--board SPEC]\n"
+       "                             [--plan N] [--setup {handeye_setups}] [--board SPEC]\n"
        "                             [--rig RIG.yaml] [--seed N] [--json]\n"
        "\n"
        "Three probe stations around the current pose, a linear estimate from their captures, then\n"
@@ -479,7 +515,7 @@ const std::vector<Command>& commands() {
        "\n"
        "  --json            [{name, description, vendor, orientation_convention, dh}]\n",
        runRobotModels},
-  };
+  });
   return table;
 }
 

@@ -80,20 +80,25 @@ std::optional<Pose> TargetPanel::baseFromCloud() const {
 
 void TargetPanel::locatePrism() {
   if (task_ && task_->running()) return;
-  if (workbench_.cloudFile().empty()) {
+  const auto* shown = workbench_.cloud();
+  if (!shown) {
     result_->setText(tr("No cloud: scan first or open a cloud file (File > Open cloud)."));
     return;
   }
-  ops::LocateOptions options;
-  options.calib = workbench_.calibrationFile();
-  options.cloud = workbench_.cloudFile();
-  options.target = "prism";
+  ops::LocateParams params;
+  params.target = ops::LocateTargetKind::Prism;
   try {
-    options.prism.prism = parsePrismSpec(prism_->text().toStdString());
+    params.prism.prism = parsePrismSpec(prism_->text().toStdString());
   } catch (const std::exception& e) {
     result_->setText(tr("Prism size: %1").arg(QString::fromStdString(e.what())));
     return;
   }
+  // The cloud and the calibration on show, in memory (copied: the task runs on another thread
+  // while the user may open another cloud).
+  auto cloud = std::make_shared<const OrganizedCloud>(*shown);
+  std::optional<Pose> T_base_cam;
+  if (const auto& c = workbench_.calibration(); c && c->handeye && c->handeye->eyeToHand())
+    T_base_cam = c->handeye->X;
   delete task_;
   task_ = new Task(this);
   progress_->track(task_);
@@ -122,7 +127,9 @@ void TargetPanel::locatePrism() {
     emit targetLocated(T_cloud_target, result->T_base_target.value_or(Pose::Identity()),
                        result->T_base_target.has_value());
   });
-  task_->start([options, result](const Progress& p) { *result = ops::locateTarget(options, p); });
+  task_->start([cloud, T_base_cam, params, result](const Progress& p) {
+    *result = ops::locateInCloud(*cloud, T_base_cam, params, p);
+  });
 }
 
 void TargetPanel::inspectPick(const QString& /*cloud*/, int index, const Eigen::Vector3d& point) {

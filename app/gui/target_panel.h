@@ -1,7 +1,7 @@
 #pragma once
-// The Target dock: locate the prism in the current cloud (ops::locateTarget, the same as
-// `stria locate`), and inspect the cloud by picking: coordinates in cam and base, the distance
-// between the last two picks, and a plane fit of the picked region.
+// The Target dock: locate the prism in the current cloud (ops::locateInCloud on the cloud
+// on show, the same as `stria locate`), and inspect the cloud by picking: coordinates in cam and
+// base, the distance between the last two picks, and a plane fit of the picked region.
 #include <Eigen/Core>
 #include <QWidget>
 #include <optional>

@@ -15,6 +15,7 @@
 
 #include "app/gui/robot_panel.h"
 #include "app/gui/targets_file.h"
+#include "core/ops/locate.h"
 #include "core/target/picked_point.h"
 
 namespace stria::gui {
@@ -41,31 +42,17 @@ TaughtTarget targetFromPick(const OrganizedCloud& cloud, int organized_index,
     throw std::invalid_argument(Tr::tr("point %1 of the cloud is not valid (no measurement there)")
                                     .arg(organized_index)
                                     .toStdString());
-  if (cloud.frame != "cam" && cloud.frame != "base")
-    throw std::runtime_error(Tr::tr("the cloud is in frame '%1'; expected cam or base")
-                                 .arg(QString::fromStdString(cloud.frame))
-                                 .toStdString());
-  if (cloud.frame == "base" && !T_base_cam)
-    throw std::runtime_error(
-        Tr::tr(
-            "the cloud is in the base frame but there is no hand-eye (eye-to-hand) calibration to "
-            "place the camera")
-            .toStdString());
-  // The camera centre in the cloud's frame: the normal is turned towards the side it saw.
-  const Eigen::Vector3d viewpoint = cloud.frame == "cam"
-                                        ? Eigen::Vector3d(Eigen::Vector3d::Zero())
-                                        : Eigen::Vector3d(T_base_cam->translation());
-  const Eigen::Vector3d picked = cloud.xyz[organized_index].cast<double>();
-  const PickedTarget fit = pickedPointTarget(cloud.validPoints(), picked, viewpoint, radius_mm);
+  // The frame logic is the locate operation's (the same as `stria locate --target point`).
+  ops::LocateParams params;
+  params.target = ops::LocateTargetKind::Point;
+  params.point = cloud.xyz[organized_index].cast<double>();
+  params.radius_mm = radius_mm;
+  const ops::LocateResult located = ops::locateInCloud(cloud, T_base_cam, params);
+  const PickedTarget& fit = *located.picked;
 
   TaughtTarget t;
-  if (T_base_cam) {
-    t.frame = "base";
-    t.T_target = (cloud.frame == "cam" ? *T_base_cam : Pose::Identity()) * fit.T_frame_target;
-  } else {
-    t.frame = "cam";
-    t.T_target = fit.T_frame_target;
-  }
+  t.frame = located.T_base_target ? "base" : "cam";
+  t.T_target = located.T_base_target.value_or(located.T_cam_target);
   t.source = Tr::tr("pick (%1 points, rms %2 mm)").arg(fit.inliers).arg(number(fit.rms_mm, 3));
   return t;
 }

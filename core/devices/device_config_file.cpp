@@ -31,6 +31,11 @@ DeviceConfig readDeviceConfig(const std::filesystem::path& file) {
     c.ur.speed_limits.max_linear_mm_s = std::min(cap.max_linear_mm_s, m.getReal("max_linear_mm_s"));
   if (m.has("max_joint_deg_s"))
     c.ur.speed_limits.max_joint_deg_s = std::min(cap.max_joint_deg_s, m.getReal("max_joint_deg_s"));
+  if (m.has("robot_data_timeout_s")) {
+    c.ur.data_timeout_s = m.getReal("robot_data_timeout_s");
+    if (!(c.ur.data_timeout_s > 0) || c.ur.data_timeout_s > 60)
+      m.fail("robot_data_timeout_s", "must be in (0, 60] seconds");
+  }
   try {
     c.check();
   } catch (const std::invalid_argument& e) {
@@ -49,6 +54,7 @@ void writeDeviceConfig(const std::filesystem::path& file, const DeviceConfig& c)
     if (!c.robot_model.empty()) writeYamlString(f, "robot_model", c.robot_model);
     f << "max_linear_mm_s" << c.ur.speed_limits.max_linear_mm_s;
     f << "max_joint_deg_s" << c.ur.speed_limits.max_joint_deg_s;
+    f << "robot_data_timeout_s" << c.ur.data_timeout_s;
   });
 }
 

@@ -8,6 +8,7 @@
 //   robot_model: ur10e                  # optional (docs/robots.md)
 //   max_linear_mm_s: 150                # optional, never above the reduced-speed limits
 //   max_joint_deg_s: 20
+//   robot_data_timeout_s: 1             # optional: no robot data this long = link lost
 #include <filesystem>
 
 #include "core/devices/device_set.h"

@@ -7,20 +7,21 @@
 
 namespace stria {
 
-const char* toString(GalvoModelType type) {
-  switch (type) {
-    case GalvoModelType::Paper:
-      return "paper";
-    case GalvoModelType::Mirror:
-      return "mirror";
-  }
-  return "unknown";
+const std::vector<NamedValue<GalvoModelType>>& galvoModelTypes() {
+  static const std::vector<NamedValue<GalvoModelType>> table = {
+      {GalvoModelType::Paper, "paper"},
+      {GalvoModelType::Mirror, "mirror"},
+  };
+  return table;
 }
 
+const char* toString(GalvoModelType type) { return tableName(galvoModelTypes(), type); }
+
 GalvoModelType galvoModelTypeFromString(const std::string& name) {
-  if (name == "paper") return GalvoModelType::Paper;
-  if (name == "mirror") return GalvoModelType::Mirror;
-  throw std::invalid_argument("unknown galvo model \"" + name + "\" (expected paper or mirror)");
+  for (const auto& e : galvoModelTypes())
+    if (name == e.name) return e.value;
+  throw std::invalid_argument("unknown galvo model \"" + name + "\" (expected " +
+                              tableNames(galvoModelTypes(), ", ", " or ") + ")");
 }
 
 double GalvoModel::phi(double voltage) const {

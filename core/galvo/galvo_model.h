@@ -23,11 +23,14 @@
 
 #include "core/camera/camera_model.h"
 #include "core/geometry/fit.h"
+#include "core/geometry/named_table.h"
 #include "core/geometry/transform.h"
 
 namespace stria {
 
 enum class GalvoModelType { Paper, Mirror };
+// The table of galvo models (core/geometry/named_table.h); names and parsers come from it.
+const std::vector<NamedValue<GalvoModelType>>& galvoModelTypes();
 const char* toString(GalvoModelType type);  // "paper", "mirror"
 // Accepts "paper" and "mirror"; throws std::invalid_argument otherwise.
 GalvoModelType galvoModelTypeFromString(const std::string& name);

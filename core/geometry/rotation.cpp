@@ -146,6 +146,15 @@ RotationConvention parseRotationConvention(const std::string& name) {
   throw std::invalid_argument("unknown rotation convention '" + name + "' (valid: " + valid + ")");
 }
 
+const std::vector<NamedValue<RotationConvention>>& rotationConventions() {
+  static const std::vector<NamedValue<RotationConvention>> table = [] {
+    std::vector<NamedValue<RotationConvention>> t;
+    for (int i = 0; i < 5; ++i) t.push_back({static_cast<RotationConvention>(i), kNames[i]});
+    return t;
+  }();
+  return table;
+}
+
 std::string conventionName(RotationConvention convention) {
   const int i = static_cast<int>(convention);
   if (i < 0 || i >= 5) throw std::invalid_argument("conventionName: unknown rotation convention");

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/named_table.h"
 #include "core/geometry/transform.h"
 
 namespace stria {
@@ -34,6 +35,8 @@ std::vector<double> valuesFromRotation(RotationConvention convention, const Eige
 // "kuka-abc", "fanuc-wpr", "zyz", "quat-wxyz", "rotvec" (case-insensitive, surrounding blanks
 // ignored). Throws std::invalid_argument listing the valid names.
 RotationConvention parseRotationConvention(const std::string& name);
+// The table they come from, in the order above (named_table.h).
+const std::vector<NamedValue<RotationConvention>>& rotationConventions();
 std::string conventionName(RotationConvention convention);
 int valueCount(RotationConvention convention);
 // True when the values are angles (shown in degrees in the UI): all but the quaternion.

@@ -36,7 +36,7 @@ Solution solveLinear(const Problem& p) {
   const double det = Vx.determinant();
   const double scale = (det < 0 ? -1.0 : 1.0) / std::cbrt(std::max(std::abs(det), 1e-300));
   Solution s;
-  s.method = "linear";
+  s.method = Method::Linear;
   s.X.linear() = orthonormalize(scale * Vx);
   s.Y.linear() = orthonormalize(scale * Vy);
 

@@ -61,7 +61,7 @@ Solution solveOpenCv(const Problem& p, OpenCvMethod method) {
                              ") failed: " + e.what());
   }
   Solution s;
-  s.method = openCvMethodName(method);
+  s.method = method == OpenCvMethod::Shah ? Method::Shah : Method::Li;
   s.X = fromCv(R_base2world, t_base2world).inverse();
   s.Y = fromCv(R_gripper2cam, t_gripper2cam).inverse();
   if (!s.X.matrix().allFinite() || !s.Y.matrix().allFinite())

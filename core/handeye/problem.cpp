@@ -23,9 +23,15 @@ std::string defaultName(size_t index) {
 
 }  // namespace
 
-std::string setupName(Setup setup) {
-  return setup == Setup::EyeToHand ? "eye-to-hand" : "eye-in-hand";
+const std::vector<NamedValue<Setup>>& setups() {
+  static const std::vector<NamedValue<Setup>> table = {
+      {Setup::EyeToHand, "eye-to-hand"},
+      {Setup::EyeInHand, "eye-in-hand"},
+  };
+  return table;
 }
+
+std::string setupName(Setup setup) { return tableName(setups(), setup); }
 
 Setup parseSetup(const std::string& name) {
   std::string s = name;
@@ -33,10 +39,13 @@ Setup parseSetup(const std::string& name) {
   s.erase(s.find_last_not_of(" \t\r\n") + 1);
   std::transform(s.begin(), s.end(), s.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (s == "eye-to-hand") return Setup::EyeToHand;
-  if (s == "eye-in-hand") return Setup::EyeInHand;
-  throw std::invalid_argument("unknown hand-eye setup '" + name +
-                              "': valid names are 'eye-to-hand' and 'eye-in-hand'");
+  std::string valid;
+  for (const auto& e : setups()) {
+    if (s == e.name) return e.value;
+    valid += std::string(valid.empty() ? "'" : "' and '") + e.name;
+  }
+  throw std::invalid_argument("unknown hand-eye setup '" + name + "': valid names are " + valid +
+                              "'");
 }
 
 void checkRigid(const Pose& T, const std::string& what) {

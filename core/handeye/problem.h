@@ -9,12 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/named_table.h"
 #include "core/geometry/transform.h"
 
 namespace stria::handeye {
 
 enum class Setup { EyeToHand, EyeInHand };
 
+// The table of setups (named_table.h): names, parsers and help come from it.
+const std::vector<NamedValue<Setup>>& setups();
 std::string setupName(Setup setup);  // "eye-to-hand" | "eye-in-hand"
 // Case-insensitive, surrounding blanks ignored; throws std::invalid_argument listing the names.
 Setup parseSetup(const std::string& name);

@@ -183,7 +183,7 @@ Refined refineWithImages(const Problem& p, const std::vector<BoardObservation>& 
   out.covariance = s2 * poseCovariance(problem, x.data(), y.data(), "hand-eye image refinement");
   out.std_X = poseStd(out.covariance.topLeftCorner<6, 6>());
   out.std_Y = poseStd(out.covariance.bottomRightCorner<6, 6>());
-  out.solution = {"refine-images", X, Y};
+  out.solution = {Method::Refined, X, Y};
   return out;
 }
 

@@ -218,7 +218,7 @@ Refined refineWithPairs(const Problem& p, const Solution& initial, const PairRef
       poseCovariance(built->problem, built->x.data(), built->y.data(), "hand-eye pair refinement");
   out.std_X = poseStd(out.covariance.topLeftCorner<6, 6>());
   out.std_Y = poseStd(out.covariance.bottomRightCorner<6, 6>());
-  out.solution.method = "refine-pairs";
+  out.solution.method = Method::Refined;
   out.solution.X = state.X;
   out.solution.Y = state.Y;
   out.sigmas_used = fromArray(sig);

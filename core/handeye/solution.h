@@ -1,14 +1,13 @@
 #pragma once
 // A hand-eye estimate in the canonical form X * A_i = B_i * Y (see problem.h for what X and Y
 // are in each setup).
-#include <string>
-
 #include "core/geometry/transform.h"
+#include "core/handeye/method.h"
 
 namespace stria::handeye {
 
 struct Solution {
-  std::string method;  // "linear", "opencv-shah", "opencv-li", "refine-pairs", "refine-images"
+  Method method = Method::Linear;  // which method of the table (methods.h) produced it
   Pose X = Pose::Identity(), Y = Pose::Identity();
 };
 

@@ -7,6 +7,7 @@
 
 #include "core/geometry/rotation.h"
 #include "core/io/atomic_write.h"
+#include "core/io/session_trash.h"
 #include "core/io/yaml_util.h"
 
 namespace stria {
@@ -117,11 +118,7 @@ std::vector<CaptureView> listCaptureViews(const fs::path& folder) {
   std::vector<CaptureView> views;
   for (const auto& entry : fs::directory_iterator(folder)) {
     if (!entry.is_regular_file()) continue;
-    std::string ext = entry.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-    if (ext != ".png" && ext != ".jpg" && ext != ".jpeg" && ext != ".tif" && ext != ".tiff" &&
-        ext != ".bmp")
-      continue;
+    if (!isImageFile(entry.path())) continue;
     CaptureView v;
     v.name = entry.path().stem().string();
     v.image = entry.path();

@@ -20,11 +20,15 @@
 namespace stria::ops {
 namespace fs = std::filesystem;
 
-void CalibrateGalvoOptions::check() const {
-  checkStepFiles("calibrate galvo", calib, session, out);
+void GalvoSolveParams::check() const {
   if (!(inlier_threshold_mm > 0))
     throw std::invalid_argument("calibrate galvo: inlier threshold must be > 0");
   stripe.check();
+}
+
+void CalibrateGalvoOptions::check() const {
+  checkStepFiles("calibrate galvo", calib, session, out);
+  GalvoSolveParams::check();
 }
 
 namespace {
@@ -32,14 +36,19 @@ namespace {
 cv::Mat readImage(const fs::path& file) {
   const cv::Mat image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
   if (image.empty()) throw std::runtime_error("'" + file.string() + "' is missing or not an image");
+  return image;
+}
+
+// A loaded image that is neither mono nor colour is refused naming it.
+cv::Mat checkedChannels(cv::Mat image, const std::string& label) {
   if (image.channels() != 1 && image.channels() != 3 && image.channels() != 4)
-    throw std::runtime_error("'" + file.string() + "' is neither a mono nor a colour image (" +
+    throw std::runtime_error("'" + label + "' is neither a mono nor a colour image (" +
                              std::to_string(image.channels()) + " channels)");
   return image;
 }
 
-GalvoCalibration solve(const std::vector<LaserPlaneObservation>& obs,
-                       const CalibrateGalvoOptions& o, GalvoModelType model) {
+GalvoCalibration solve(const std::vector<LaserPlaneObservation>& obs, const GalvoSolveParams& o,
+                       GalvoModelType model) {
   GalvoCalibrationOptions g;
   g.model = model;
   g.quadratic_phi = o.quadratic_phi;
@@ -57,44 +66,63 @@ GalvoCalibration solve(const std::vector<LaserPlaneObservation>& obs,
 
 }  // namespace
 
-CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
-                                               const Progress& progress) {
+std::vector<GalvoPoseImages> readGalvoSession(const fs::path& session) {
+  const auto folders = listIndexedFolders(session / kGalvoDir, kGalvoIndexFile);
+  if (folders.empty())
+    throw std::runtime_error("calibrate galvo: no galvo captures in '" +
+                             (session / kGalvoDir).string() + "' (pose folders with " +
+                             kGalvoIndexFile + ")");
+  std::vector<GalvoPoseImages> poses;
+  for (const fs::path& folder : folders) {
+    const LaserCaptureIndex index = readLaserCaptureIndex(folder / kGalvoIndexFile);
+    GalvoPoseImages p;
+    p.name = folder.filename().string();
+    p.off_name = index.laser_off;
+    p.off_label = (folder / index.laser_off).string();
+    if (index.laser_off.empty()) p.problem = "no laser-off image listed";
+    p.laser_off = [file = folder / index.laser_off] { return readImage(file); };
+    p.exposure = index.exposure;
+    p.laser_off_exposure = index.laser_off_exposure;
+    p.voltages = index.voltages;
+    std::vector<fs::path> files;
+    for (const auto& f : index.files) {
+      files.push_back(folder / f);
+      p.labels.push_back(files.back().string());
+    }
+    p.laser_image = [files](size_t i) { return readImage(files.at(i)); };
+    poses.push_back(std::move(p));
+  }
+  return poses;
+}
+
+CalibrateGalvoResult solveGalvo(const std::vector<GalvoPoseImages>& poses,
+                                const CameraModel& camera, const BoardSpec& board,
+                                const GalvoSolveParams& o, const Progress& progress) {
   o.check();
   const auto start = std::chrono::steady_clock::now();
-  RigCalibration calib = readCalibration(o.calib);
-  if (!calib.camera)
-    throw std::runtime_error("calibrate galvo: '" + o.calib.string() +
-                             "' has no camera section; run `stria calibrate camera` first");
-  const CameraModel& camera = calib.camera->model;
-  const BoardSpec board = sessionBoard(o.session);
-  const auto poses = listIndexedFolders(o.session / kGalvoDir, kGalvoIndexFile);
-  if (poses.empty())
-    throw std::runtime_error("calibrate galvo: no galvo captures in '" +
-                             (o.session / kGalvoDir).string() + "' (pose folders with " +
-                             kGalvoIndexFile + ")");
-
+  if (poses.empty()) throw std::runtime_error("calibrate galvo: no galvo captures");
   CalibrateGalvoResult r;
   std::map<double, LaserPlaneObservation> by_voltage;
   for (size_t k = 0; k < poses.size(); ++k) {
-    const std::string pose_name = poses[k].filename().string();
+    const GalvoPoseImages& pose = poses[k];
+    const std::string& pose_name = pose.name;
     reportProgress(progress, 0.8 * k / poses.size(), "galvo " + pose_name);
-    const LaserCaptureIndex index = readLaserCaptureIndex(poses[k] / kGalvoIndexFile);
-    if (index.laser_off.empty()) {
-      r.skipped_poses.push_back(pose_name + ": no laser-off image listed");
+    if (!pose.problem.empty()) {
+      r.skipped_poses.push_back(pose_name + ": " + pose.problem);
       continue;
     }
-    const cv::Mat off_raw = readImage(poses[k] / index.laser_off);
+    const cv::Mat off_raw = checkedChannels(pose.laser_off(), pose.off_label);
     // Colour images: the laser's channel (auto: where the first laser image outshines the
     // laser-off image most), the same for every image of the pose.
     LaserChannel channel = o.channel;
     if (off_raw.channels() > 1 && channel == LaserChannel::Auto) {
-      if (index.files.empty()) {
+      if (pose.voltages.empty()) {
         channel = LaserChannel::Gray;
       } else {
-        const cv::Mat first = readImage(poses[k] / index.files[0]);
+        const cv::Mat first = checkedChannels(pose.laser_image(0), pose.labels[0]);
         if (first.size() != off_raw.size() || first.type() != off_raw.type())
-          throw std::runtime_error("calibrate galvo: '" + (poses[k] / index.files[0]).string() +
-                                   "' differs in size or type from " + index.laser_off);
+          throw std::runtime_error("calibrate galvo: '" + pose.labels[0] +
+                                   "' differs in size or type from " + pose.off_name);
         channel = pickLaserChannel(first, off_raw);
       }
     }
@@ -103,17 +131,17 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
       r.channels.push_back(channel_name);
     const cv::Mat off = laserChannelImage(off_raw, channel);
     if (off.cols != camera.width || off.rows != camera.height)
-      throw std::runtime_error("calibrate galvo: '" + (poses[k] / index.laser_off).string() +
-                               "' is " + std::to_string(off.cols) + "x" + std::to_string(off.rows) +
+      throw std::runtime_error("calibrate galvo: '" + pose.off_label + "' is " +
+                               std::to_string(off.cols) + "x" + std::to_string(off.rows) +
                                " but the camera is calibrated for " + std::to_string(camera.width) +
                                "x" + std::to_string(camera.height));
     const Detection det = detectBoard(off, board);
     if (!det.found) {
       r.skipped_poses.push_back(pose_name + ": board " + board.toString() + " not found in " +
-                                index.laser_off);
+                                pose.off_name);
       continue;
     }
-    const BoardPose bp = estimateBoardPose(camera, board, det.points);
+    const BoardPose bp = estimateBoardPose(camera, board, det);
     const Eigen::Vector3d n = bp.T_cam_board.linear().col(2);
     const Plane board_plane{n, -n.dot(bp.T_cam_board.translation())};
     StripeOptions stripe = o.stripe;
@@ -121,25 +149,26 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
     stripe.mask = brightPrintMask(off, boardPatternMask(camera, board, bp.T_cam_board),
                                   3 * stripe.sigma_px + 2);
     ++r.poses_used;
-    for (size_t i = 0; i < index.files.size(); ++i) {
+    r.board_poses.push_back(bp.T_cam_board);
+    for (size_t i = 0; i < pose.voltages.size(); ++i) {
       GalvoImageReport rep;
       rep.pose = pose_name;
-      rep.file = index.files[i];
-      rep.voltage = index.voltages[i];
-      const cv::Mat on_raw = readImage(poses[k] / index.files[i]);
+      rep.file = fs::path(pose.labels[i]).filename().string();
+      rep.voltage = pose.voltages[i];
+      const cv::Mat on_raw = checkedChannels(pose.laser_image(i), pose.labels[i]);
       if (on_raw.size() != off_raw.size() || on_raw.type() != off_raw.type())
-        throw std::runtime_error("calibrate galvo: '" + (poses[k] / index.files[i]).string() +
-                                 "' differs in size or type from " + index.laser_off);
+        throw std::runtime_error("calibrate galvo: '" + pose.labels[i] +
+                                 "' differs in size or type from " + pose.off_name);
       const cv::Mat on = laserChannelImage(on_raw, channel);
       if (on.size() != off.size() || on.type() != off.type())
-        throw std::runtime_error("calibrate galvo: '" + (poses[k] / index.files[i]).string() +
-                                 "' differs in size or depth from " + index.laser_off);
+        throw std::runtime_error("calibrate galvo: '" + pose.labels[i] +
+                                 "' differs in size or depth from " + pose.off_name);
       // The laser alone: the board's print and the ambient light cancel out (the laser-off
       // image scaled to the laser image's exposure).
-      const cv::Mat laser = subtractLaserOff(on, off, index.exposure, index.laser_off_exposure);
+      const cv::Mat laser = subtractLaserOff(on, off, pose.exposure, pose.laser_off_exposure);
       const StripeResult sr = extractStripe(laser, stripe);
-      auto& obs = by_voltage[index.voltages[i]];
-      obs.voltage = index.voltages[i];
+      auto& obs = by_voltage[pose.voltages[i]];
+      obs.voltage = pose.voltages[i];
       for (const auto& p : sr.points) {
         const Eigen::Vector3d ray = camera.ray({p.u, p.v});
         const auto hit = intersectRayPlane(Eigen::Vector3d::Zero(), ray, board_plane);
@@ -199,7 +228,7 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
           r.skipped_voltages.end())
         r.skipped_voltages.push_back(s);
 
-  GalvoSection section;
+  GalvoSection& section = r.section;
   section.model = r.calibration.model;
   for (const auto& p : r.calibration.planes) section.voltages.push_back(p.voltage);
   section.plane_rms_mm = r.calibration.plane_rms_mm;
@@ -210,13 +239,33 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
   section.other_rms_mm = r.other.rms_mm;
   section.other_holdout_rms_mm = r.other.holdout_rms_mm;
   section.solved_at = utcNowIso8601();
-  // Re-read the output (it may be another file than --calib) to keep its other sections.
-  RigCalibration out = calibrationToUpdate(o.out, o.calib, calib);
-  out.camera = calib.camera;  // the planes belong to the camera they were solved with
-  out.galvo = section;
-  out.software_version.clear();
-  writeCalibration(o.out, out);
   reportProgress(progress, 1.0, "done");
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+RigCalibration withGalvoResult(RigCalibration calib, const CameraSection& camera,
+                               const CalibrateGalvoResult& result) {
+  calib.camera = camera;  // the planes belong to the camera they were solved with
+  calib.galvo = result.section;
+  calib.software_version.clear();  // the writer's own version
+  return calib;
+}
+
+CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
+                                               const Progress& progress) {
+  o.check();
+  const auto start = std::chrono::steady_clock::now();
+  RigCalibration calib = readCalibration(o.calib);
+  if (!calib.camera)
+    throw std::runtime_error("calibrate galvo: '" + o.calib.string() +
+                             "' has no camera section; run `stria calibrate camera` first");
+  const BoardSpec board = sessionBoard(o.session);
+  const std::vector<GalvoPoseImages> poses = readGalvoSession(o.session);
+  CalibrateGalvoResult r = solveGalvo(poses, calib.camera->model, board, o, progress);
+  // Re-read the output (it may be another file than --calib) to keep its other sections.
+  const RigCalibration out = calibrationToUpdate(o.out, o.calib, calib);
+  writeCalibration(o.out, withGalvoResult(out, *calib.camera, r));
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
 }

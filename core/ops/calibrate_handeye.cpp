@@ -31,11 +31,11 @@ void CalibrateHandEyeOptions::check() const {
   if (!session.empty() && calib.empty())
     throw std::invalid_argument(
         "calibrate handeye: --session needs --calib CALIB.yaml (the camera's intrinsics)");
-  if (method != "linear" && method != "shah" && method != "li" && method != "refined")
-    throw std::invalid_argument(
-        "calibrate handeye: --method must be linear, shah, li or refined "
-        "(got '" +
-        method + "')");
+  try {
+    handeye::parseMethod(method);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("calibrate handeye: ") + e.what());
+  }
   if (!setup.empty()) handeye::parseSetup(setup);
   if (out.empty()) throw std::invalid_argument("calibrate handeye: --out is required");
   if (!session.empty() && !fs::is_directory(session / "handeye"))
@@ -51,25 +51,30 @@ void CalibrateHandEyeOptions::check() const {
 
 namespace {
 
-struct Input {
-  std::vector<handeye::PosePair> pairs;
-  std::vector<handeye::BoardObservation> observations;  // session route only
-  std::string setup;
-};
+void readToolBoardInto(HandEyeData& in, const fs::path& file) {
+  in.T_tool_board = readToolBoard(file);
+  in.tool_board_source = file.filename().string();
+}
 
-Input readSession(const CalibrateHandEyeOptions& o, const CameraModel& camera,
-                  CalibrateHandEyeResult& r, const Progress& progress) {
-  const BoardSpec board = sessionBoard(o.session);
-  const fs::path dir = o.session / "handeye";
+}  // namespace
+
+HandEyeData readHandEyeSession(const fs::path& session, const CameraModel& camera,
+                               const fs::path& tool_board, const Progress& progress) {
+  const BoardSpec board = sessionBoard(session);
+  const fs::path dir = session / "handeye";
   const auto views = listCaptureViews(dir);
   if (views.empty())
     throw std::runtime_error("calibrate handeye: no images in '" + dir.string() + "'");
-  Input in;
-  std::vector<Eigen::Vector3d> object_mm;  // the same board points for every view
-  for (const auto& p : board.objectPoints()) object_mm.emplace_back(p.x, p.y, p.z);
+  HandEyeData in;
+  in.camera = camera;
+  if (!tool_board.empty())
+    readToolBoardInto(in, tool_board);
+  else if (fs::exists(dir / "tool_board.yaml"))
+    readToolBoardInto(in, dir / "tool_board.yaml");
   for (size_t k = 0; k < views.size(); ++k) {
     const CaptureView& v = views[k];
-    reportProgress(progress, 0.6 * k / views.size(), "detecting the board in " + v.name);
+    reportProgress(progress, static_cast<double>(k) / views.size(),
+                   "detecting the board in " + v.name);
     if (!v.flange)
       throw std::runtime_error("calibrate handeye: '" + (dir / (v.name + ".yaml")).string() +
                                "' is missing: every hand-eye image needs the flange pose the "
@@ -85,7 +90,7 @@ Input readSession(const CalibrateHandEyeOptions& o, const CameraModel& camera,
                                "x" + std::to_string(camera.height));
     const Detection d = detectBoard(image, board);
     if (!d.found) {
-      r.skipped_views.push_back(v.name + ": board not found");
+      in.skipped_views.push_back(v.name + ": board not found");
       continue;
     }
     if (!d.orientation_unique)
@@ -94,10 +99,11 @@ Input readSession(const CalibrateHandEyeOptions& o, const CameraModel& camera,
           " looks the same after a half turn, so its frame is ambiguous between views; use a "
           "chessboard whose column and row counts add up to an odd number, or an asymmetric "
           "circle grid");
-    const BoardPose pose = estimateBoardPose(camera, board, d.points);
+    // A board seen in part (ChArUco) gives its points with ids: only those enter the refinement.
+    const BoardPose pose = estimateBoardPose(camera, board, d);
     in.pairs.push_back({v.name, v.flange->T_base_flange, pose.T_cam_board});
     handeye::BoardObservation obs;
-    obs.object_mm = object_mm;
+    for (const auto& p : detectedObjectPoints(board, d)) obs.object_mm.emplace_back(p.x, p.y, p.z);
     for (const auto& px : d.points) obs.pixels.emplace_back(px.x, px.y);
     in.observations.push_back(std::move(obs));
   }
@@ -105,82 +111,73 @@ Input readSession(const CalibrateHandEyeOptions& o, const CameraModel& camera,
   return in;
 }
 
-Input readPairs(const CalibrateHandEyeOptions& o, CalibrateHandEyeResult& r) {
-  const PosePairsFile f = readPosePairs(o.pairs_file);
-  r.rotation_corrections_max = f.rotation_correction_max;
-  r.rotation_correction_key = f.rotation_correction_key;
-  r.rotation_corrections = f.rotation_corrections;
-  r.unit_warning = f.unit_warning;
-  Input in;
+HandEyeData readHandEyePairs(const fs::path& pairs_file, const fs::path& tool_board) {
+  const PosePairsFile f = readPosePairs(pairs_file);
+  HandEyeData in;
+  if (!tool_board.empty()) readToolBoardInto(in, tool_board);
+  in.rotation_corrections_max = f.rotation_correction_max;
+  in.rotation_correction_key = f.rotation_correction_key;
+  in.rotation_corrections = f.rotation_corrections;
+  in.unit_warning = f.unit_warning;
   for (const auto& p : f.pairs) in.pairs.push_back({p.name, p.T_base_flange, p.T_cam_board});
   in.setup = f.setup;
   return in;
 }
 
-HandEyeMethodResult methodResult(const std::string& name, const Solution& s, const Problem& p) {
-  return {name, s, handeye::residualRms(handeye::poseResiduals(p, s.X, s.Y))};
+namespace {
+
+HandEyeMethodResult methodResult(handeye::Method method, const Solution& s, const Problem& p) {
+  return {handeye::methodName(method), s,
+          handeye::residualRms(handeye::poseResiduals(p, s.X, s.Y))};
 }
 
-// Every method on the same problem, the refinement last (from the linear solution).
-void solveAllMethods(const CalibrateHandEyeOptions& o, const Problem& problem, const Input& in,
-                     const RigCalibration& calib, CalibrateHandEyeResult& r,
-                     const Progress& progress) {
-  reportProgress(progress, 0.7, "linear, SHAH and LI solutions");
-  const Solution linear = handeye::solveLinear(problem);
-  r.methods.push_back(methodResult("linear", linear, problem));
-  r.methods.push_back(
-      methodResult("shah", handeye::solveOpenCv(problem, handeye::OpenCvMethod::Shah), problem));
-  r.methods.push_back(
-      methodResult("li", handeye::solveOpenCv(problem, handeye::OpenCvMethod::Li), problem));
-
-  reportProgress(progress, 0.8, "refining");
+// Every method of the table on the same problem; the refinement last, from the linear solution.
+void solveAllMethods(const HandEyeData& in, const HandEyeParams& params, const Problem& problem,
+                     CalibrateHandEyeResult& r, const Progress& progress) {
+  reportProgress(progress, 0.1, "closed-form solutions");
+  std::optional<Solution> linear;
+  for (const auto& m : handeye::methods()) {
+    if (!m.solve) continue;
+    const Solution s = m.solve(problem);
+    if (m.value == handeye::Method::Linear) linear = s;
+    r.methods.push_back(methodResult(m.value, s, problem));
+  }
+  reportProgress(progress, 0.4, "refining");
   if (!in.observations.empty()) {
     handeye::ImageRefineOptions ro;
-    ro.robust = o.robust;
-    r.refined =
-        handeye::refineWithImages(problem, in.observations, calib.camera->model, linear, ro);
+    ro.robust = params.robust;
+    r.refined = handeye::refineWithImages(problem, in.observations, *in.camera, *linear, ro);
     r.rms_reproj_px = r.refined.rms_px;
   } else {
     handeye::PairRefineOptions ro;
-    ro.robust = o.robust;
-    r.refined = handeye::refineWithPairs(problem, linear, ro);
+    ro.robust = params.robust;
+    r.refined = handeye::refineWithPairs(problem, *linear, ro);
   }
-  r.methods.push_back(methodResult("refined", r.refined.solution, problem));
+  r.methods.push_back(methodResult(handeye::Method::Refined, r.refined.solution, problem));
 }
 
 }  // namespace
 
-CalibrateHandEyeResult calibrateHandEye(const CalibrateHandEyeOptions& o,
-                                        const Progress& progress) {
-  o.check();
+CalibrateHandEyeResult solveHandEye(const HandEyeData& in, const HandEyeParams& params,
+                                    const Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
+  if (!in.observations.empty() && (!in.camera || in.observations.size() != in.pairs.size()))
+    throw std::invalid_argument(
+        "calibrate handeye: board observations need the camera and one observation per pair");
   CalibrateHandEyeResult r;
-  // Read the files first so a bad one is reported before any work.
-  RigCalibration calib;
-  if (!o.calib.empty()) calib = readCalibration(o.calib);
-  RigCalibration out = calibrationToUpdate(o.out, o.calib, calib);
-  fs::path tool_board = o.tool_board;
-  if (tool_board.empty() && !o.session.empty() &&
-      fs::exists(o.session / "handeye" / "tool_board.yaml"))
-    tool_board = o.session / "handeye" / "tool_board.yaml";
-  if (!tool_board.empty()) r.T_tool_board = readToolBoard(tool_board);
-
-  Input in;
-  if (!o.session.empty()) {
-    if (!calib.camera)
-      throw std::runtime_error("calibrate handeye: '" + o.calib.string() +
-                               "' has no camera section; run `stria calibrate camera` first");
-    in = readSession(o, calib.camera->model, r, progress);
-  } else {
-    in = readPairs(o, r);
-  }
-  const handeye::Setup setup = handeye::parseSetup(o.setup.empty() ? in.setup : o.setup);
+  r.skipped_views = in.skipped_views;
+  r.rotation_corrections_max = in.rotation_corrections_max;
+  r.rotation_correction_key = in.rotation_correction_key;
+  r.rotation_corrections = in.rotation_corrections;
+  r.unit_warning = in.unit_warning;
+  r.T_tool_board = in.T_tool_board;
+  const handeye::Setup setup = params.setup ? *params.setup : handeye::parseSetup(in.setup);
   r.setup = handeye::setupName(setup);
   const Problem problem = handeye::makeProblem(setup, in.pairs);
   handeye::checkMotion(problem);
   r.poses_used = static_cast<int>(problem.A.size());
 
-  reportProgress(progress, 0.65, "checking pose-pair consistency");
+  reportProgress(progress, 0.05, "checking pose-pair consistency");
   const handeye::ConsistencyReport consistency = handeye::checkConsistency(problem);
   r.inconsistent_pairs = handeye::inconsistentPairNames(problem, consistency);
   r.inconsistent_poses = consistency.inconsistent_poses;
@@ -189,7 +186,7 @@ CalibrateHandEyeResult calibrateHandEye(const CalibrateHandEyeOptions& o,
   r.likely_mistake = handeye::likelyMistake(setup, in.pairs);
 
   try {
-    solveAllMethods(o, problem, in, calib, r, progress);
+    solveAllMethods(in, params, problem, r, scaledProgress(progress, 0.1, 0.7));
   } catch (const Cancelled&) {
     throw;
   } catch (const std::runtime_error& e) {
@@ -197,25 +194,26 @@ CalibrateHandEyeResult calibrateHandEye(const CalibrateHandEyeOptions& o,
     throw std::runtime_error(std::string(e.what()) + " (" + r.likely_mistake->message + ")");
   }
 
-  if (o.cross_validate) {
+  if (params.cross_validate) {
     handeye::ImageRefineOptions io;
-    io.robust = o.robust;
+    io.robust = params.robust;
     handeye::PairRefineOptions po;
-    po.robust = o.robust;
-    r.cross_validation = handeye::crossValidate(problem, in.observations,
-                                                calib.camera ? calib.camera->model : CameraModel{},
-                                                io, po, scaledProgress(progress, 0.85, 0.98));
+    po.robust = params.robust;
+    r.cross_validation =
+        handeye::crossValidate(problem, in.observations, in.camera ? *in.camera : CameraModel{}, io,
+                               po, scaledProgress(progress, 0.7, 0.98));
   }
-  r.method = o.method;
+  const bool refined = params.method == handeye::Method::Refined;
+  r.method = handeye::methodName(params.method);
   for (const auto& m : r.methods)
-    if (m.method == o.method) r.chosen = m.solution;
-  r.residuals = o.method == "refined" && !r.refined.view_rms_px.empty()
+    if (m.method == r.method) r.chosen = m.solution;
+  r.residuals = refined && !r.refined.view_rms_px.empty()
                     ? handeye::poseResiduals(problem, r.chosen.X, r.chosen.Y, r.refined.view_rms_px)
                     : handeye::poseResiduals(problem, r.chosen.X, r.chosen.Y);
-  const bool eye_to_hand = r.setup == "eye-to-hand";
+  const bool eye_to_hand = setup == handeye::Setup::EyeToHand;
   if (r.T_tool_board && eye_to_hand) r.T_flange_tool = r.chosen.Y * r.T_tool_board->inverse();
 
-  HandEyeSection h;
+  HandEyeSection& h = r.section;
   h.setup = r.setup;
   h.method = r.method;
   h.X = r.chosen.X;
@@ -223,8 +221,8 @@ CalibrateHandEyeResult calibrateHandEye(const CalibrateHandEyeOptions& o,
   const auto rms = handeye::residualRms(r.residuals);
   h.rms_rot_deg = rms.rot_deg;
   h.rms_trans_mm = rms.trans_mm;
-  h.rms_reproj_px = o.method == "refined" ? r.rms_reproj_px : -1;
-  if (o.method == "refined") {
+  h.rms_reproj_px = refined ? r.rms_reproj_px : -1;
+  if (refined) {
     h.std_X_trans_mm = r.refined.std_X.trans_mm;
     h.std_X_rot_deg = r.refined.std_X.rot_deg;
     h.std_Y_trans_mm = r.refined.std_Y.trans_mm;
@@ -233,20 +231,58 @@ CalibrateHandEyeResult calibrateHandEye(const CalibrateHandEyeOptions& o,
   h.poses_used = r.poses_used;
   h.inconsistent_poses = r.inconsistent_poses;
   h.solved_at = utcNowIso8601();
-  out.handeye = h;
   if (r.T_flange_tool) {
     ToolSection t;
     t.T_flange_tool = *r.T_flange_tool;
     t.T_tool_board = *r.T_tool_board;
-    t.source = tool_board.filename().string();
+    t.source = in.tool_board_source;
     t.solved_at = h.solved_at;
-    out.tool = t;
+    r.tool_section = t;
   }
-  out.software_version.clear();
-  writeCalibration(o.out, out);
   reportProgress(progress, 1.0, "done");
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
+}
+
+CalibrateHandEyeResult calibrateHandEye(const CalibrateHandEyeOptions& o,
+                                        const Progress& progress) {
+  o.check();
+  const auto start = std::chrono::steady_clock::now();
+  // Read the files first so a bad one is reported before any work.
+  RigCalibration calib;
+  if (!o.calib.empty()) calib = readCalibration(o.calib);
+  RigCalibration out = calibrationToUpdate(o.out, o.calib, calib);
+  // The mount drawing before the images, so a bad one is reported before the detection.
+  if (!o.tool_board.empty()) readToolBoard(o.tool_board);
+
+  HandEyeData in;
+  if (!o.session.empty()) {
+    if (!calib.camera)
+      throw std::runtime_error("calibrate handeye: '" + o.calib.string() +
+                               "' has no camera section; run `stria calibrate camera` first");
+    in = readHandEyeSession(o.session, calib.camera->model, o.tool_board,
+                            scaledProgress(progress, 0, 0.6));
+  } else {
+    in = readHandEyePairs(o.pairs_file, o.tool_board);
+  }
+  HandEyeParams params;
+  if (!o.setup.empty()) params.setup = handeye::parseSetup(o.setup);
+  params.method = handeye::parseMethod(o.method);
+  params.robust = o.robust;
+  params.cross_validate = o.cross_validate;
+  CalibrateHandEyeResult r = solveHandEye(in, params, scaledProgress(progress, 0.6, 0.98));
+
+  writeCalibration(o.out, withHandEyeResult(std::move(out), r));
+  reportProgress(progress, 1.0, "done");
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+
+RigCalibration withHandEyeResult(RigCalibration calib, const CalibrateHandEyeResult& result) {
+  calib.handeye = result.section;
+  if (result.tool_section) calib.tool = result.tool_section;
+  calib.software_version.clear();  // the writer's own version
+  return calib;
 }
 
 }  // namespace stria::ops

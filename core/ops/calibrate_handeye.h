@@ -12,11 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "core/camera/camera_model.h"
 #include "core/geometry/progress.h"
 #include "core/handeye/cross_validation.h"
+#include "core/handeye/methods.h"
 #include "core/handeye/mistakes.h"
 #include "core/handeye/problem.h"
 #include "core/handeye/refined.h"
+#include "core/io/calibration_file.h"
 
 namespace stria::ops {
 
@@ -38,7 +41,7 @@ struct CalibrateHandEyeOptions {
 };
 
 struct HandEyeMethodResult {
-  std::string method;  // linear | shah | li | refined
+  std::string method;  // handeye::methodName(): linear | shah | li | refined
   handeye::Solution solution;
   handeye::ResidualRms rms;
 };
@@ -63,11 +66,60 @@ struct CalibrateHandEyeResult {
   std::optional<handeye::MistakeFit> likely_mistake;
   std::optional<Pose> T_flange_tool, T_tool_board;
   std::optional<handeye::CrossValidation> cross_validation;  // with options.cross_validate
+  // The calibration file's sections this result makes (what calibrateHandEye writes and the
+  // workbench saves); the tool section only with a board-on-tool drawing in eye-to-hand.
+  HandEyeSection section;
+  std::optional<ToolSection> tool_section;
   int poses_used = 0;
   double rms_reproj_px = -1;
   double seconds = 0;
 };
 
+// The operation on data. The views of a session (board corners found in each image with the
+// calibrated camera) or the pairs of a pose-pairs file, and what the readers found on the way.
+struct HandEyeData {
+  std::vector<handeye::PosePair> pairs;
+  std::vector<handeye::BoardObservation> observations;  // one per pair with images; else empty
+  std::optional<CameraModel> camera;                    // the camera of the observations
+  std::string setup = "eye-to-hand";                    // the data's own (a pairs file's)
+  std::optional<Pose> T_tool_board;                     // the board-on-tool drawing
+  std::string tool_board_source;                        // its file name, for the tool section
+  std::vector<std::string> skipped_views;               // "pose_004: board not found"
+  // What the pose-pairs reader corrected or noticed (CalibrateHandEyeResult has the meaning).
+  double rotation_corrections_max = 0;
+  std::string rotation_correction_key;
+  int rotation_corrections = 0;
+  std::string unit_warning;
+};
+
+struct HandEyeParams {
+  std::optional<handeye::Setup> setup;  // empty: the data's
+  handeye::Method method = handeye::Method::Refined;
+  bool robust = false;
+  bool cross_validate = false;
+};
+
+// Every method on the same data; the chosen one in `section`. Throws std::runtime_error when
+// the motion is degenerate or a solver fails (naming the likely pose-file mistake when one fits).
+CalibrateHandEyeResult solveHandEye(const HandEyeData& data, const HandEyeParams& params,
+                                    const Progress& progress = {});
+
+// Readers (file adapters): a session's handeye/ folder with the calibrated camera (the board
+// is detected in every image; the mount drawing tool_board.yaml is read when present), and a
+// pose-pairs file. Errors name the file.
+// `tool_board`: the mount drawing to use instead of the session's tool_board.yaml.
+HandEyeData readHandEyeSession(const std::filesystem::path& session, const CameraModel& camera,
+                               const std::filesystem::path& tool_board = {},
+                               const Progress& progress = {});
+HandEyeData readHandEyePairs(const std::filesystem::path& pairs_file,
+                             const std::filesystem::path& tool_board = {});
+
+// `calib` with the result's hand-eye (and tool) sections: what is saved, by the CLI and the
+// workbench alike.
+RigCalibration withHandEyeResult(RigCalibration calib, const CalibrateHandEyeResult& result);
+
+// The file adapter behind `stria calibrate handeye`: reads the files the options name, solves,
+// and writes the sections into options.out.
 CalibrateHandEyeResult calibrateHandEye(const CalibrateHandEyeOptions& options,
                                         const Progress& progress = {});
 

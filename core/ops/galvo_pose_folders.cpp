@@ -33,19 +33,4 @@ std::vector<GalvoPoseFolder> listGalvoPoses(const fs::path& session) {
   return out;
 }
 
-fs::path moveGalvoPoseToTrash(const fs::path& session, const fs::path& pose_dir) {
-  const fs::path trash = session / "trash" / kGalvoDir;
-  std::error_code ec;
-  fs::create_directories(trash, ec);
-  if (ec) throw std::runtime_error("cannot create '" + trash.string() + "': " + ec.message());
-  const std::string name = pose_dir.filename().string();
-  fs::path target = trash / name;
-  for (int k = 1; fs::exists(target); ++k) target = trash / (name + "_" + std::to_string(k));
-  fs::rename(pose_dir, target, ec);
-  if (ec)
-    throw std::runtime_error("cannot move '" + pose_dir.string() + "' to '" + target.string() +
-                             "': " + ec.message());
-  return target;
-}
-
 }  // namespace stria::ops

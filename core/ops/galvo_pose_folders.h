@@ -20,9 +20,4 @@ struct GalvoPoseFolder {
 // Pose folders of `session` in name order.
 std::vector<GalvoPoseFolder> listGalvoPoses(const std::filesystem::path& session);
 
-// Deleting never destroys a capture: the folder moves to SESSION/trash/galvo/NAME (NAME_1, ...
-// when that is taken). Returns where it went; throws std::runtime_error when it cannot move.
-std::filesystem::path moveGalvoPoseToTrash(const std::filesystem::path& session,
-                                           const std::filesystem::path& pose_dir);
-
 }  // namespace stria::ops

@@ -21,7 +21,7 @@ ops::GalvoPosePlan GalvoWizardSettings::posePlan() const {
   return plan;
 }
 
-void GalvoWizardSettings::applyTo(ops::CalibrateGalvoOptions& options) const {
+void GalvoWizardSettings::applyTo(ops::GalvoSolveParams& options) const {
   options.model =
       model == GalvoModelChoice::Mirror ? GalvoModelType::Mirror : GalvoModelType::Paper;
   options.choose_better_model = model == GalvoModelChoice::Auto;

@@ -26,7 +26,7 @@ struct GalvoWizardSettings {
   std::vector<double> voltages() const;
   ops::GalvoPosePlan posePlan() const;
   // The solve options except the files.
-  void applyTo(ops::CalibrateGalvoOptions& options) const;
+  void applyTo(ops::GalvoSolveParams& options) const;
 };
 
 }  // namespace stria::ops

@@ -81,34 +81,4 @@ HandEyeChecks checkHandEyeCaptures(const std::vector<HandEyeCapture>& captures,
   return checks;
 }
 
-fs::path moveHandEyeCaptureToTrash(const fs::path& session, const std::string& name) {
-  const fs::path from = session / "handeye";
-  const fs::path to = session / "trash" / "handeye";
-  fs::create_directories(to);
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(from))
-    if (entry.is_regular_file() && entry.path().stem() == name) files.push_back(entry.path());
-  if (files.empty())
-    throw std::runtime_error("'" + (from / name).string() + ".*': no such capture");
-  // One free stem for all of the capture's files, so they stay together in the trash.
-  std::string stem = name;
-  for (int k = 1;; ++k) {
-    bool taken = false;
-    for (const auto& f : files) taken |= fs::exists(to / (stem + f.extension().string()));
-    if (!taken) break;
-    stem = name + "_" + std::to_string(k);
-  }
-  fs::path image;
-  for (const auto& f : files) {
-    const fs::path target = to / (stem + f.extension().string());
-    std::error_code ec;
-    fs::rename(f, target, ec);
-    if (ec)
-      throw std::runtime_error("cannot move '" + f.string() + "' to '" + target.string() +
-                               "': " + ec.message());
-    if (f.extension() != ".yaml") image = target;
-  }
-  return image;
-}
-
 }  // namespace stria::ops

@@ -51,9 +51,4 @@ struct HandEyeChecks {
 HandEyeChecks checkHandEyeCaptures(const std::vector<HandEyeCapture>& captures,
                                    handeye::Setup setup);
 
-// Moves handeye/NAME.png and NAME.yaml to session/trash/handeye/ (never overwriting anything
-// there); returns the moved image's new path. Throws std::runtime_error naming the file.
-std::filesystem::path moveHandEyeCaptureToTrash(const std::filesystem::path& session,
-                                                const std::string& name);
-
 }  // namespace stria::ops

@@ -89,7 +89,7 @@ void captureHandEyeSet(CaptureContext& ctx, const HandEyeCapturePlan& plan,
     // The pose-pairs route: the board pose measured in this image with exact intrinsics.
     const Detection d = detectBoard(image, rig.board.spec);
     if (d.found && d.orientation_unique) {
-      const BoardPose measured = estimateBoardPose(rig.camera.model, rig.board.spec, d.points);
+      const BoardPose measured = estimateBoardPose(rig.camera.model, rig.board.spec, d);
       pairs.pairs.push_back({name, state.T_base_flange_reported, measured.T_cam_board});
       writePosePairs(dir / "pairs.yaml", pairs);
     }

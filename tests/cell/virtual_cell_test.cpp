@@ -11,6 +11,7 @@
 
 #include "cell/cell_workflow.h"
 #include "cell/fake_gige_camera.h"
+#include "core/devices/device_config_file.h"
 #include "core/devices/device_set.h"
 #include "core/io/laser_capture.h"
 #include "core/ops/capture.h"
@@ -139,6 +140,29 @@ TEST(VirtualCellProcess, RealDriversAgreeWithTheInProcessRig) {
   EXPECT_LT((real.robot()->status().T_base_flange.translation() - reported).norm(), 0.01);
 
   EXPECT_EQ(cell.process().stop(), 0) << "the virtual cell stops cleanly on SIGTERM";
+}
+
+// A recalibration scripted against real drivers: `stria capture camera --devices FILE` with the
+// devices file of a `stria virtual-cell` (GigE Vision camera, TCP galvo board, UR controller)
+// takes the planned views, and `stria calibrate camera` calibrates from them.
+TEST(VirtualCellProcess, CaptureCameraFromTheCliThroughTheCellCalibrates) {
+  TempDir tmp("stria-cell-capture");
+  VirtualCellProcess cell(tmp / "virtual_cell.log");
+  devices::writeDeviceConfig(tmp / "cell.yaml", cell.config());
+  const std::string s = (tmp / "s").string();
+  CliResult r = runStria("capture camera --devices " + (tmp / "cell.yaml").string() +
+                         " --session " + s + " --board chessboard:11x8:25 --plan 12 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("captured").size(), 12u) << r.out;
+  r = runStria("calibrate camera --board chessboard:11x8:25 --images '" + s +
+               "/camera/*.png' --out " + (tmp / "calib.yaml").string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("views_used").get<int>(), 12);
+  EXPECT_LT(j.at("rms_px").get<double>(), 0.1);
+  EXPECT_NEAR(j.at("fx").get<double>(), 2268.5, 0.005 * 2268.5);  // the paper rig's camera
+  EXPECT_EQ(cell.process().stop(), 0);
 }
 
 // The scan's camera is a GigE Vision camera that is killed mid-sweep (the galvo and laser are the

@@ -145,7 +145,8 @@ Solution exactMle(const Trial& t) {
   so.function_tolerance = so.gradient_tolerance = so.parameter_tolerance = 1e-14;
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
-  return {"exact-mle", perturbed(t.X, Eigen::Map<const Vec6>(x.data())),
+  // A reference estimator of this test only (the exact maximum likelihood), a refinement.
+  return {Method::Refined, perturbed(t.X, Eigen::Map<const Vec6>(x.data())),
           perturbed(t.Y, Eigen::Map<const Vec6>(y.data()))};
 }
 

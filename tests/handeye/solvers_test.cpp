@@ -47,13 +47,13 @@ TEST_P(NoiseFreeSolvers, AllRecoverXAndY) {
     const NoiseFree d = noiseFree(GetParam(), seed);
     const std::string tag = setupName(GetParam()) + " seed " + std::to_string(seed);
     const Solution lin = solveLinear(d.problem);
-    EXPECT_EQ(lin.method, "linear");
+    EXPECT_EQ(lin.method, Method::Linear);
     expectExact(lin, d, tag + " linear");
     const Solution shah = solveOpenCv(d.problem, OpenCvMethod::Shah);
-    EXPECT_EQ(shah.method, "opencv-shah");
+    EXPECT_EQ(shah.method, Method::Shah);
     expectExact(shah, d, tag + " shah");
     const Solution li = solveOpenCv(d.problem, OpenCvMethod::Li);
-    EXPECT_EQ(li.method, "opencv-li");
+    EXPECT_EQ(li.method, Method::Li);
     expectExact(li, d, tag + " li");
 
     // The refinements, started 2 deg / 20 mm off.
@@ -61,10 +61,10 @@ TEST_P(NoiseFreeSolvers, AllRecoverXAndY) {
     off.X = off.X * test::makePose({0.02, -0.02, 0.01}, {20, -10, 15});
     off.Y = off.Y * test::makePose({-0.01, 0.02, 0.02}, {-5, 10, 8});
     const Refined rp = refineWithPairs(d.problem, off);
-    EXPECT_EQ(rp.solution.method, "refine-pairs");
+    EXPECT_EQ(rp.solution.method, Method::Refined);
     expectExact(rp.solution, d, tag + " refine-pairs");
     const Refined ri = refineWithImages(d.problem, d.views, test::testCamera(), off);
-    EXPECT_EQ(ri.solution.method, "refine-images");
+    EXPECT_EQ(ri.solution.method, Method::Refined);
     expectExact(ri.solution, d, tag + " refine-images");
     EXPECT_LT(ri.rms_px, 1e-6);
   }

@@ -1,4 +1,5 @@
 #include "app/gui/wizards/camera_board_page.h"
+#include "core/io/session_trash.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -20,7 +21,6 @@
 #include "app/gui/wizards/camera_wizard.h"
 #include "app/gui/workbench.h"
 #include "core/io/session.h"
-#include "core/ops/camera_view_trash.h"
 #include "core/ops/capture.h"
 
 namespace stria::gui {
@@ -211,7 +211,8 @@ void CameraBoardPage::boardChanged() {
 
 void CameraBoardPage::sessionChanged() {
   const fs::path dir = sessionDir();
-  existing_views_ = dir.empty() ? 0 : static_cast<int>(ops::cameraViewImages(dir).size());
+  existing_views_ =
+      dir.empty() ? 0 : static_cast<int>(imagesIn(dir / session_files::kCameraDir).size());
   resume_->setEnabled(existing_views_ > 0);
   resume_->setText(
       existing_views_ > 0
@@ -324,8 +325,8 @@ bool CameraBoardPage::validatePage() {
             .arg(QString::fromStdString((session / "trash" / "camera").string())));
     if (answer != QMessageBox::Yes) return false;
     try {
-      for (const fs::path& image : ops::cameraViewImages(session))
-        ops::moveViewToTrash(session, image.stem().string());
+      for (const fs::path& image : imagesIn(session / session_files::kCameraDir))
+        moveCaptureToTrash(session, CaptureKind::Camera, image.stem().string());
     } catch (const std::exception& e) {
       return fail(QString::fromStdString(e.what()));
     }

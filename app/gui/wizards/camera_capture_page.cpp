@@ -1,4 +1,6 @@
 #include "app/gui/wizards/camera_capture_page.h"
+#include "core/io/session.h"
+#include "core/io/session_trash.h"
 
 #include "app/gui/confirm.h"
 
@@ -161,7 +163,7 @@ void CameraCapturePage::initializePage() {
   previous_live_.clear();
   last_live_.reset();
   // Resume: what the session already holds is listed and used.
-  for (const fs::path& image : ops::cameraViewImages(wizard_.sessionDir()))
+  for (const fs::path& image : imagesIn(wizard_.sessionDir() / session_files::kCameraDir))
     addView(image.stem().string(), image, {});
   present_->setVisible(wb.virtualRobotCell() != nullptr);
   if (!devices.camera)

@@ -1,4 +1,6 @@
 #include "app/gui/wizards/camera_solve_page.h"
+#include "core/io/session.h"
+#include "core/io/session_trash.h"
 
 #include <QCheckBox>
 #include <QGroupBox>
@@ -11,7 +13,6 @@
 #include "app/gui/task.h"
 #include "app/gui/wizards/camera_wizard.h"
 #include "app/gui/workbench.h"
-#include "core/ops/camera_view_trash.h"
 
 namespace stria::gui {
 
@@ -61,7 +62,7 @@ CameraSolvePage::CameraSolvePage(CameraWizard& wizard) : wizard_(wizard) {
 CameraSolvePage::~CameraSolvePage() = default;
 
 void CameraSolvePage::initializePage() {
-  const auto images = ops::cameraViewImages(wizard_.sessionDir());
+  const auto images = imagesIn(wizard_.sessionDir() / session_files::kCameraDir);
   views_->setText(tr("%n view(s) in %1", "", static_cast<int>(images.size()))
                       .arg(QString::fromStdString(wizard_.cameraDir().string())));
   if (!wizard_.lastResult()) showStatus(tr("Press Solve."), false);
@@ -76,7 +77,7 @@ QString CameraSolvePage::statusText() const { return status_->text(); }
 ops::CalibrateCameraOptions CameraSolvePage::options() const {
   ops::CalibrateCameraOptions o;
   o.board = wizard_.board();
-  o.images = ops::cameraViewImages(wizard_.sessionDir());
+  o.images = imagesIn(wizard_.sessionDir() / session_files::kCameraDir);
   o.detector = wizard_.detector();
   o.flags.fix_aspect_ratio = fix_aspect_->isChecked();
   o.flags.zero_tangent = zero_tangent_->isChecked();

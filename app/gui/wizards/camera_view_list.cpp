@@ -135,12 +135,11 @@ void CameraViewList::deleteSelected() {
           tr("Move %1 to %2? (Undo delete brings them back.)").arg(list, trash)) !=
       QMessageBox::Yes)
     return;
-  std::vector<ops::TrashedFile> batch;
+  std::vector<TrashedCapture> batch;
   QStringList moved;
   for (const QString& name : names) {
     try {
-      const auto files = ops::moveViewToTrash(session_, name.toStdString());
-      batch.insert(batch.end(), files.begin(), files.end());
+      batch.push_back(moveCaptureToTrash(session_, CaptureKind::Camera, name.toStdString()));
       delete item(name);
       moved << name;
     } catch (const std::exception& e) {
@@ -157,17 +156,19 @@ void CameraViewList::deleteSelected() {
 
 void CameraViewList::undoDelete() {
   if (batches_.empty()) return;
-  const std::vector<ops::TrashedFile> batch = batches_.back();
+  const std::vector<TrashedCapture> batch = batches_.back();
   try {
-    ops::restoreFromTrash(batch);
+    // Newest first, so a view trashed twice under one name comes back in order.
+    for (auto it = batch.rbegin(); it != batch.rend(); ++it) restoreFromTrash(*it);
   } catch (const std::exception& e) {
     fail(tr("Undo delete"), QString::fromStdString(e.what()));
     return;
   }
   batches_.pop_back();
   std::vector<fs::path> images;
-  for (const ops::TrashedFile& f : batch)
-    if (f.from.extension() != ".yaml") images.push_back(f.from);
+  for (const TrashedCapture& c : batch)
+    for (const TrashMove& m : c.moves)
+      if (isImageFile(m.from)) images.push_back(m.from);
   updateButtons();
   emit restored(images);
 }

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "core/ops/camera_view_trash.h"
+#include "core/io/session_trash.h"
 
 class QListWidget;
 class QListWidgetItem;
@@ -51,7 +51,7 @@ class CameraViewList : public QGroupBox {
   QPushButton* delete_;
   QPushButton* undo_;
   bool delete_allowed_ = true;
-  std::vector<std::vector<ops::TrashedFile>> batches_;  // for Undo delete, newest last
+  std::vector<std::vector<TrashedCapture>> batches_;  // for Undo delete, newest last
 };
 
 }  // namespace stria::gui

@@ -1,4 +1,5 @@
 #include "app/gui/wizards/galvo_capture_page.h"
+#include "core/io/session_trash.h"
 
 #include <QCheckBox>
 #include <QHBoxLayout>
@@ -286,7 +287,9 @@ void GalvoCapturePage::captureFinished(bool ok, bool cancelled, const QString& e
 void GalvoCapturePage::deletePose(int index) {
   if (index < 0 || index >= static_cast<int>(poses_.size()) || capturing()) return;
   try {
-    const fs::path to = ops::moveGalvoPoseToTrash(workbench_.sessionDir(), poses_[index].dir);
+    const fs::path to = moveCaptureToTrash(workbench_.sessionDir(), CaptureKind::Galvo,
+                                           poses_[index].dir.filename().string())
+                            .trashed();
     const QString msg =
         tr("%1 moved to %2")
             .arg(QString::fromStdString(poses_[index].name), QString::fromStdString(to.string()));

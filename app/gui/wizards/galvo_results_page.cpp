@@ -246,19 +246,17 @@ bool GalvoResultsPage::save() {
     workbench_.log(LogLevel::Error, tr("Galvo calibration not saved: %1").arg(why));
     return false;
   };
-  if (!state_.result || state_.solved_file.empty() || !fs::exists(state_.solved_file))
-    return fail(tr("nothing to save: solve first."));
+  if (!state_.result || !state_.camera) return fail(tr("nothing to save: solve first."));
   const fs::path out = workbench_.calibrationFile();
   if (out.empty()) return fail(tr("no calibration file chosen."));
   try {
-    const RigCalibration solved = readCalibration(state_.solved_file);
-    // The file's other sections (hand-eye, tool) stay; the planes go with the camera they were
-    // solved with, as ops::calibrateGalvoFromSession writes them.
-    RigCalibration target = calibrationToUpdate(out, state_.solved_file, solved);
-    target.camera = solved.camera;
-    target.galvo = solved.galvo;
-    target.software_version.clear();
-    writeCalibration(out, target);
+    // The file's other sections (hand-eye, tool) stay (the file as it is on disk, else the
+    // calibration the workbench holds); the planes go with the camera they were solved with, as
+    // ops::calibrateGalvoFromSession writes them.
+    const RigCalibration base = fs::exists(out)
+                                    ? readCalibration(out)
+                                    : workbench_.calibration().value_or(RigCalibration{});
+    writeCalibration(out, ops::withGalvoResult(base, *state_.camera, *state_.result));
   } catch (const std::exception& e) {
     return fail(QString::fromStdString(e.what()));
   }

@@ -5,37 +5,11 @@
 #include <QColor>
 #include <algorithm>
 #include <limits>
-#include <opencv2/imgcodecs.hpp>
 #include <string>
 
-#include "core/camera/board_pose.h"
-#include "core/camera/detect.h"
-#include "core/io/laser_capture.h"
 #include "widgets/scene_view.h"
 
 namespace stria::gui {
-namespace fs = std::filesystem;
-
-std::vector<Pose> galvoBoardPosesForDisplay(const fs::path& session, const CameraModel& camera,
-                                            const BoardSpec& board, const Progress& progress) {
-  std::vector<Pose> out;
-  const auto folders = listIndexedFolders(session / kGalvoDir, kGalvoIndexFile);
-  for (size_t k = 0; k < folders.size(); ++k) {
-    reportProgress(progress, static_cast<double>(k) / folders.size(),
-                   "board of " + folders[k].filename().string() + " for the 3D view");
-    try {
-      const LaserCaptureIndex index = readLaserCaptureIndex(folders[k] / kGalvoIndexFile);
-      if (index.laser_off.empty()) continue;
-      const cv::Mat off = cv::imread((folders[k] / index.laser_off).string(), cv::IMREAD_UNCHANGED);
-      if (off.empty()) continue;
-      const Detection det = detectBoard(off, board);
-      if (det.found) out.push_back(estimateBoardPose(camera, board, det.points).T_cam_board);
-    } catch (const std::exception&) {  // display only: a bad folder is reported by the solve
-    }
-  }
-  return out;
-}
-
 namespace {
 
 // The printed pattern's outline (outer squares) in the board frame.

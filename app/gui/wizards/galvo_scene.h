@@ -1,13 +1,11 @@
 #pragma once
 // The galvo result in 3D (camera frame): a translucent quad per calibrated laser plane across the
 // area the boards covered, the galvo axis, the cam and galvo frames, and the board poses.
-#include <filesystem>
 #include <vector>
 
 #include "core/camera/board.h"
 #include "core/camera/camera_model.h"
 #include "core/galvo/galvo_model.h"
-#include "core/geometry/progress.h"
 #include "core/geometry/transform.h"
 
 namespace stria::widgets {
@@ -15,12 +13,6 @@ class SceneView;
 }
 
 namespace stria::gui {
-
-// T_cam_board of every galvo pose folder whose laser-off image shows the board, for drawing
-// where the boards were (the solve does the same detection; its result does not keep the poses).
-std::vector<Pose> galvoBoardPosesForDisplay(const std::filesystem::path& session,
-                                            const CameraModel& camera, const BoardSpec& board,
-                                            const Progress& progress = {});
 
 // Replaces the view's content with the planes at `voltages`, the axis, the frames and the boards.
 // Without boards the planes reach from the axis to 900 mm along the beam.

@@ -59,44 +59,38 @@ void GalvoSolvePage::solve() {
     status_->setText(tr("No camera calibration: calibrate the camera first."));
     return;
   }
-  ops::CalibrateGalvoOptions o;
-  o.calib = workbench_.calibrationFile();
-  o.session = workbench_.sessionDir();
-  o.out = state_.solved_file;
-  state_.settings.applyTo(o);
-  const CameraModel camera = calib->camera->model;
+  ops::GalvoSolveParams params;
+  state_.settings.applyTo(params);
+  const std::filesystem::path session = workbench_.sessionDir();
+  const CameraSection camera = *calib->camera;
   state_.result.reset();
   state_.display_boards.clear();
   state_.saved = false;
   images_->setRowCount(0);
   emit completeChanged();
 
-  struct Output {
-    ops::CalibrateGalvoResult result;
-    std::vector<Pose> boards;
-  };
-  auto out = std::make_shared<Output>();
+  auto out = std::make_shared<ops::CalibrateGalvoResult>();
   if (task_) task_->deleteLater();
   task_ = new Task(this);
-  connect(task_, &Task::finished, this, [this, out](bool ok, bool cancelled, const QString& e) {
-    if (ok) {
-      state_.result = out->result;
-      state_.display_boards = out->boards;
-    }
-    solveFinished(ok, cancelled, e);
-  });
+  connect(task_, &Task::finished, this,
+          [this, out, camera](bool ok, bool cancelled, const QString& e) {
+            if (ok) {
+              state_.result = *out;
+              state_.camera = camera;
+              state_.display_boards = out->board_poses;
+            }
+            solveFinished(ok, cancelled, e);
+          });
   progress_->track(task_);
   again_->setEnabled(false);
   status_->setStyleSheet(QString());
-  status_->setText(tr("Solving from '%1'...").arg(QString::fromStdString(o.session.string())));
+  status_->setText(tr("Solving from '%1'...").arg(QString::fromStdString(session.string())));
   workbench_.log(
       LogLevel::Info,
-      tr("Galvo calibration: solving from %1").arg(QString::fromStdString(o.session.string())));
-  task_->start([o, camera, out](const Progress& progress) {
-    out->result = ops::calibrateGalvoFromSession(o, scaledProgress(progress, 0, 0.85));
-    // Where the boards were, for the 3D view of the results (not part of the solve).
-    out->boards = galvoBoardPosesForDisplay(o.session, camera, sessionBoard(o.session),
-                                            scaledProgress(progress, 0.85, 1.0));
+      tr("Galvo calibration: solving from %1").arg(QString::fromStdString(session.string())));
+  task_->start([session, params, camera, out](const Progress& progress) {
+    *out = ops::solveGalvo(ops::readGalvoSession(session), camera.model, sessionBoard(session),
+                           params, progress);
   });
 }
 

@@ -1,7 +1,5 @@
 #include "app/gui/wizards/galvo_wizard.h"
 
-#include <QTemporaryDir>
-
 #include "app/gui/wizards/galvo_board_presenter.h"
 #include "app/gui/wizards/galvo_capture_page.h"
 #include "app/gui/wizards/galvo_results_page.h"
@@ -12,14 +10,10 @@
 namespace stria::gui {
 
 GalvoWizard::GalvoWizard(Workbench& workbench, QWidget* parent)
-    : QWizard(parent), workbench_(workbench), scratch_(std::make_unique<QTemporaryDir>()) {
+    : QWizard(parent), workbench_(workbench) {
   setWindowTitle(tr("Galvo (laser plane) calibration"));
   setWizardStyle(QWizard::ModernStyle);
   setOption(QWizard::NoBackButtonOnLastPage, false);
-  state_.solved_file =
-      scratch_->isValid()
-          ? std::filesystem::path(scratch_->filePath("galvo_solved.yaml").toStdString())
-          : std::filesystem::path();
   presenter_ = new GalvoBoardPresenter(workbench_, this);
   setup_ = new GalvoSetupPage(workbench_, state_, *presenter_, this);
   capture_ = new GalvoCapturePage(workbench_, state_, *presenter_, this);

@@ -11,7 +11,6 @@
 #include <QWizard>
 #include <memory>
 
-class QTemporaryDir;
 #include <optional>
 
 #include "app/gui/wizards/galvo_wizard_state.h"
@@ -67,7 +66,6 @@ class GalvoWizard : public QWizard {
  private:
   Workbench& workbench_;
   GalvoWizardState state_;
-  std::unique_ptr<QTemporaryDir> scratch_;  // holds the solve's output until Save
   GalvoBoardPresenter* presenter_;
   GalvoSetupPage* setup_;
   GalvoCapturePage* capture_;

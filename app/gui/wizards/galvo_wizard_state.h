@@ -1,7 +1,7 @@
 #pragma once
 // What the galvo wizard's pages share: the setup's choices, the latest stripe sweep, the solve
-// result and where the solve wrote it, and the boards for the 3D view.
-#include <filesystem>
+// result (in memory until Save) with the camera it was solved with, and the boards for the 3D
+// view.
 #include <optional>
 #include <vector>
 
@@ -15,10 +15,10 @@ namespace stria::gui {
 struct GalvoWizardState {
   ops::GalvoWizardSettings settings;
   std::optional<ops::StripeRangeResult> stripe_range;
+  // Save writes its galvo section (and the camera) into the workbench's calibration file, so
+  // nothing there changes before the user saves.
   std::optional<ops::CalibrateGalvoResult> result;
-  // The solve writes into a scratch file; Save copies its galvo section into the workbench's
-  // calibration file, so nothing there changes before the user saves.
-  std::filesystem::path solved_file;
+  std::optional<CameraSection> camera;
   std::vector<Pose> display_boards;  // T_cam_board per pose, for the 3D view only
   bool saved = false;
 };

@@ -1,4 +1,5 @@
 #include "app/gui/wizards/handeye_capture_page.h"
+#include "core/io/session_trash.h"
 
 #include "app/gui/confirm.h"
 
@@ -481,7 +482,8 @@ void HandEyeCapturePage::onAnalysed(const ops::HandEyeCapture& capture, const cv
     // the trash, out of the solve's way.
     QString text;
     try {
-      const fs::path to = ops::moveHandEyeCaptureToTrash(state_.session, capture.name);
+      const fs::path to =
+          moveCaptureToTrash(state_.session, CaptureKind::HandEye, capture.name).trashed();
       text = tr("%1 shows no board: moved to %2.")
                  .arg(name, QString::fromStdString(to.parent_path().string()));
     } catch (const std::exception& e) {
@@ -510,7 +512,8 @@ void HandEyeCapturePage::deleteCapture(const QString& name) {
     return;
   }
   try {
-    const fs::path to = ops::moveHandEyeCaptureToTrash(state_.session, name.toStdString());
+    const fs::path to =
+        moveCaptureToTrash(state_.session, CaptureKind::HandEye, name.toStdString()).trashed();
     auto& caps = state_.captures;
     caps.erase(
         std::remove_if(caps.begin(), caps.end(),

@@ -174,21 +174,19 @@ void HandEyeResultsPage::showPlots() {
 }
 
 void HandEyeResultsPage::save() {
-  if (!state_.result || state_.preview.empty()) {
+  if (!state_.result) {
     status_->setText(tr("Nothing to save: solve first."));
     return;
   }
   const std::filesystem::path file = workbench_.calibrationFile();
   const QString name = QString::fromStdString(file.string());
   try {
-    // The sections the solve wrote into its preview (the very result on show), into the
-    // project's file with its other sections kept, as ops::calibrateHandEye keeps them.
-    const RigCalibration preview = readCalibration(state_.preview);
-    RigCalibration target = calibrationToUpdate(file, state_.preview, preview);
-    target.handeye = preview.handeye;
-    if (preview.tool) target.tool = preview.tool;
-    target.software_version.clear();
-    writeCalibration(file, target);
+    // The result on show, into the project's file with its other sections kept (the file as it
+    // is on disk, else the calibration the workbench holds), as ops::calibrateHandEye keeps them.
+    const RigCalibration base = std::filesystem::exists(file)
+                                    ? readCalibration(file)
+                                    : workbench_.calibration().value_or(RigCalibration{});
+    writeCalibration(file, ops::withHandEyeResult(base, *state_.result));
   } catch (const std::exception& e) {
     status_->setStyleSheet("color: #b00020;");
     status_->setText(tr("Saving to '%1' failed: %2").arg(name, QString::fromStdString(e.what())));

@@ -1,4 +1,5 @@
 #include "app/gui/wizards/handeye_setup_page.h"
+#include "core/io/session_trash.h"
 
 #include <QButtonGroup>
 #include <QDoubleSpinBox>
@@ -323,11 +324,7 @@ bool HandEyeSetupPage::applyMountDrawing(const fs::path& session) {
   if (!T_tool_board) {
     // The solve would read a drawing left in the session; keep it, but out of the way.
     if (fs::exists(drawing)) {
-      fs::create_directories(session / "trash" / "handeye");
-      fs::path to = session / "trash" / "handeye" / "tool_board.yaml";
-      for (int k = 1; fs::exists(to); ++k)
-        to = session / "trash" / "handeye" / ("tool_board_" + std::to_string(k) + ".yaml");
-      fs::rename(drawing, to);
+      const fs::path to = moveFileToTrash(session, drawing).trashed();
       workbench_.log(LogLevel::Info, tr("No tool frame: moved the session's mount drawing to '%1'.")
                                          .arg(QString::fromStdString(to.string())));
     }

@@ -1,6 +1,7 @@
 #include "app/gui/wizards/handeye_solve_page.h"
 
 #include <QButtonGroup>
+#include <QCoreApplication>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -16,8 +17,14 @@
 
 namespace stria::gui {
 namespace {
-const char* const kMethods[] = {"linear", "shah", "li", "refined"};
 
+// The table's columns are the method table's entries, in order.
+int methodCount() { return static_cast<int>(handeye::methods().size()); }
+int methodColumn(const std::string& name) {
+  for (int c = 0; c < methodCount(); ++c)
+    if (name == handeye::methods()[c].name) return c;
+  return -1;
+}
 RotationConvention robotConvention(const Workbench& workbench) {
   const auto d = workbench.devices();
   try {
@@ -28,19 +35,6 @@ RotationConvention robotConvention(const Workbench& workbench) {
 }
 }  // namespace
 
-ops::CalibrateHandEyeOptions handEyeSolveOptions(const Workbench& workbench,
-                                                 const HandEyeWizardState& state,
-                                                 const std::filesystem::path& out) {
-  ops::CalibrateHandEyeOptions o;
-  o.session = state.session;
-  o.calib = workbench.calibrationFile();
-  o.setup = handeye::setupName(state.setup);
-  o.method = state.method;
-  o.tool_board = state.tool_board;
-  o.out = out;
-  return o;
-}
-
 HandEyeSolvePage::HandEyeSolvePage(Workbench& workbench, HandEyeWizardState& state, QWidget* parent)
     : QWizardPage(parent), workbench_(workbench), state_(state) {
   setTitle(tr("Hand-eye and tool: solve"));
@@ -48,8 +42,11 @@ HandEyeSolvePage::HandEyeSolvePage(Workbench& workbench, HandEyeWizardState& sta
       tr("Every method on the same captures. Choose the one to save; the refined "
          "solution (corner reprojection over all views) is usually the best."));
   auto* layout = new QVBoxLayout(this);
-  table_ = new QTableWidget(6, 4, this);
-  table_->setHorizontalHeaderLabels({tr("Linear (paper)"), tr("SHAH"), tr("LI"), tr("Refined")});
+  table_ = new QTableWidget(6, methodCount(), this);
+  QStringList headers;
+  for (const auto& m : handeye::methods())
+    headers << QCoreApplication::translate("stria::handeye", m.label);
+  table_->setHorizontalHeaderLabels(headers);
   table_->setVerticalHeaderLabels({tr("Save"), tr("Rotation residual RMS [deg]"),
                                    tr("Translation residual RMS [mm]"), tr("Reprojection RMS [px]"),
                                    tr("X"), tr("Y")});
@@ -58,7 +55,7 @@ HandEyeSolvePage::HandEyeSolvePage(Workbench& workbench, HandEyeWizardState& sta
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setWordWrap(true);
   choice_ = new QButtonGroup(this);
-  for (int c = 0; c < 4; ++c) {
+  for (int c = 0; c < methodCount(); ++c) {
     auto* cell = new QWidget(table_);
     auto* h = new QHBoxLayout(cell);
     h->setContentsMargins(0, 0, 0, 0);
@@ -69,7 +66,7 @@ HandEyeSolvePage::HandEyeSolvePage(Workbench& workbench, HandEyeWizardState& sta
     choice_->addButton(radio, c);
     table_->setCellWidget(0, c, cell);
   }
-  choice_->button(3)->setChecked(true);
+  choice_->button(methodColumn(state_.method))->setChecked(true);
   layout->addWidget(table_);
   summary_ = new QLabel(this);
   summary_->setWordWrap(true);
@@ -85,7 +82,8 @@ HandEyeSolvePage::HandEyeSolvePage(Workbench& workbench, HandEyeWizardState& sta
   layout->addWidget(status_);
   layout->addStretch(1);
   connect(again, &QPushButton::clicked, this, &HandEyeSolvePage::solve);
-  connect(choice_, &QButtonGroup::idClicked, this, [this](int id) { setMethod(kMethods[id]); });
+  connect(choice_, &QButtonGroup::idClicked, this,
+          [this](int id) { setMethod(handeye::methods()[id].name); });
 }
 
 HandEyeSolvePage::~HandEyeSolvePage() = default;
@@ -101,8 +99,9 @@ bool HandEyeSolvePage::isComplete() const {
 QString HandEyeSolvePage::statusText() const { return status_->text(); }
 
 void HandEyeSolvePage::setMethod(const std::string& method) {
-  for (int c = 0; c < 4; ++c)
-    if (method == kMethods[c]) choice_->button(c)->setChecked(true);
+  const int column = methodColumn(method);
+  if (column < 0) return;  // not a method of the table
+  choice_->button(column)->setChecked(true);
   if (state_.method == method && state_.result && state_.result->method == method) return;
   state_.method = method;
   solve();
@@ -110,8 +109,10 @@ void HandEyeSolvePage::setMethod(const std::string& method) {
 
 void HandEyeSolvePage::solve() {
   if (isSolving()) return;
-  if (!preview_dir_.isValid()) {
-    status_->setText(tr("Cannot create a temporary folder for the preview."));
+  const auto& calib = workbench_.calibration();
+  if (!calib || !calib->camera) {
+    status_->setStyleSheet("color: #b00020;");
+    status_->setText(tr("No camera calibration: calibrate the camera first."));
     return;
   }
   state_.result.reset();
@@ -127,19 +128,20 @@ void HandEyeSolvePage::solve() {
       emit completeChanged();
       return;
     }
-  state_.preview.clear();
-  const std::filesystem::path preview =
-      preview_dir_.filePath("calibration_preview.yaml").toStdString();
-  const auto options = handEyeSolveOptions(workbench_, state_, preview);
+  // What the solve reads, copied: it runs on another thread.
+  const std::filesystem::path session = state_.session, tool_board = state_.tool_board;
+  const CameraModel camera = calib->camera->model;
+  ops::HandEyeParams params;
+  params.setup = state_.setup;
+  params.method = handeye::parseMethod(state_.method);
   auto out = std::make_shared<ops::CalibrateHandEyeResult>();
   task_ = std::make_unique<Task>();
   progress_->track(task_.get());
   connect(
       task_.get(), &Task::finished, this,
-      [this, out, preview](bool ok, bool cancelled, const QString& error) {
+      [this, out](bool ok, bool cancelled, const QString& error) {
         if (ok) {
           state_.result = *out;
-          state_.preview = preview;
           status_->setStyleSheet("");
           status_->setText(tr("Solved with %1 poses in %2 s.")
                                .arg(out->poses_used)
@@ -155,8 +157,10 @@ void HandEyeSolvePage::solve() {
       });
   status_->setStyleSheet("");
   status_->setText(tr("Solving (%1 saved)...").arg(QString::fromStdString(state_.method)));
-  task_->start([out, options](const Progress& progress) {
-    *out = ops::calibrateHandEye(options, progress);
+  task_->start([out, session, tool_board, camera, params](const Progress& progress) {
+    const ops::HandEyeData data =
+        ops::readHandEyeSession(session, camera, tool_board, scaledProgress(progress, 0, 0.6));
+    *out = ops::solveHandEye(data, params, scaledProgress(progress, 0.6, 1.0));
   });
   showResult();
   emit completeChanged();
@@ -171,7 +175,7 @@ void HandEyeSolvePage::fitTable() {
 
 void HandEyeSolvePage::showResult() {
   for (int r = 1; r < table_->rowCount(); ++r)
-    for (int c = 0; c < 4; ++c) table_->setItem(r, c, new QTableWidgetItem("-"));
+    for (int c = 0; c < methodCount(); ++c) table_->setItem(r, c, new QTableWidgetItem("-"));
   fitTable();
   if (!state_.result) {
     summary_->clear();
@@ -180,9 +184,8 @@ void HandEyeSolvePage::showResult() {
   const auto& res = *state_.result;
   const RotationConvention conv = robotConvention(workbench_);
   for (const auto& m : res.methods) {
-    int c = 0;
-    while (c < 4 && m.method != kMethods[c]) ++c;
-    if (c == 4) continue;
+    const int c = methodColumn(m.method);
+    if (c < 0) continue;
     const QStringList cells = {
         number(m.rms.rot_deg, 4), number(m.rms.trans_mm, 3),
         m.method == "refined" && res.rms_reproj_px >= 0 ? number(res.rms_reproj_px, 3) : "-",

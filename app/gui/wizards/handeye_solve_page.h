@@ -1,10 +1,9 @@
 #pragma once
-// Hand-eye wizard, page 3: ops::calibrateHandEye on the session's captures, in a gui::Task with
-// a ProgressPanel. Every method runs on the same input (linear, SHAH, LI, refined) and is shown
-// side by side (rotation and translation residual RMS, reprojection RMS); the user chooses the
-// one to save (default refined). The solve writes a preview calibration file in a temporary
-// folder only; the results page saves into the project's calibration file.
-#include <QTemporaryDir>
+// Hand-eye wizard, page 3: ops::solveHandEye on the session's captures (read with the workbench's
+// camera), in a gui::Task with a ProgressPanel. Every method of handeye::methods() runs on the
+// same input and is shown side by side (rotation and translation residual RMS, reprojection
+// RMS); the user chooses the one to save (default refined). The result stays in memory; the
+// results page saves its sections into the project's calibration file.
 #include <QWizardPage>
 #include <memory>
 
@@ -19,12 +18,6 @@ namespace stria::gui {
 class ProgressPanel;
 class Task;
 class Workbench;
-
-// The solve options the wizard uses for `state` (setup, session, mount drawing, method); `out`
-// is where the file is written.
-ops::CalibrateHandEyeOptions handEyeSolveOptions(const Workbench& workbench,
-                                                 const HandEyeWizardState& state,
-                                                 const std::filesystem::path& out);
 
 class HandEyeSolvePage : public QWizardPage {
   Q_OBJECT
@@ -56,7 +49,6 @@ class HandEyeSolvePage : public QWizardPage {
   QLabel* status_ = nullptr;
   ProgressPanel* progress_ = nullptr;
   std::unique_ptr<Task> task_;
-  QTemporaryDir preview_dir_;
 };
 
 }  // namespace stria::gui

@@ -19,9 +19,8 @@ struct HandEyeWizardState {
   std::filesystem::path tool_board;  // the mount drawing in the session; empty: no tool frame
   // Capture page.
   std::vector<ops::HandEyeCapture> captures;
-  // Solve page: the last solve and the method to save (linear | shah | li | refined).
-  std::optional<ops::CalibrateHandEyeResult> result;
-  std::filesystem::path preview;  // the calibration file that solve wrote (a temporary file)
+  // Solve page: the last solve and the method to save (a handeye::methods() name).
+  std::optional<ops::CalibrateHandEyeResult> result;  // in memory until the results page saves
   std::string method = "refined";
   // Results page.
   bool saved = false;
