@@ -44,6 +44,65 @@ bool spansPlane(const std::vector<cv::Point3f>& all, const std::vector<int>& ids
   return min_eig > 0.01 * square * square;
 }
 
+// The corner as the point every edge pixel's gradient is orthogonal to (cornerSubPix's model),
+// over the edge pixels of the X junction only: pixels whose board position lies within the white
+// margin's width of one of the corner's two edge lines ("the cross", where all the gradient is),
+// up to about half a square away, so neither the markers' edges nor the next corner take part.
+// `H` maps board mm to pixels; `margin_mm` is the white margin around the markers.
+bool refineOnCross(const cv::Mat& gray, const cv::Matx33d& H, double margin_mm, double square_mm,
+                   double px_per_mm, cv::Point2f* corner) {
+  const cv::Matx33d Hinv = H.inv();
+  auto toBoard = [&](double u, double v) {
+    const cv::Vec3d b = Hinv * cv::Vec3d(u, v, 1);
+    return cv::Point2d(b[0] / b[2], b[1] / b[2]);
+  };
+  const double guard_mm = 1.5 / px_per_mm;  // blur and the marker corners' rounding
+  const double half_width = margin_mm - guard_mm;
+  if (half_width <= 0.5 / px_per_mm) return false;
+  const double reach_mm = 0.45 * square_mm;
+  const int radius = std::max(3, std::min(25, static_cast<int>(reach_mm * px_per_mm * 1.5)));
+  cv::Point2d p = *corner;
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    const cv::Point2d pb = toBoard(p.x, p.y);
+    cv::Matx22d A = cv::Matx22d::zeros();
+    cv::Vec2d rhs(0, 0);
+    int used = 0;
+    const int x0 = std::max(1, static_cast<int>(std::floor(p.x)) - radius);
+    const int x1 = std::min(gray.cols - 2, static_cast<int>(std::ceil(p.x)) + radius);
+    const int y0 = std::max(1, static_cast<int>(std::floor(p.y)) - radius);
+    const int y1 = std::min(gray.rows - 2, static_cast<int>(std::ceil(p.y)) + radius);
+    for (int y = y0; y <= y1; ++y) {
+      const uint8_t* row = gray.ptr<uint8_t>(y);
+      const uint8_t* up = gray.ptr<uint8_t>(y - 1);
+      const uint8_t* down = gray.ptr<uint8_t>(y + 1);
+      for (int x = x0; x <= x1; ++x) {
+        const cv::Point2d rel = toBoard(x, y) - pb;
+        if (std::max(std::abs(rel.x), std::abs(rel.y)) > reach_mm) continue;
+        if (std::abs(rel.x) >= half_width && std::abs(rel.y) >= half_width) continue;
+        const double gx = 0.5 * (row[x + 1] - row[x - 1]), gy = 0.5 * (down[x] - up[x]);
+        const double gxx = gx * gx, gxy = gx * gy, gyy = gy * gy;
+        A(0, 0) += gxx;
+        A(0, 1) += gxy;
+        A(1, 1) += gyy;
+        rhs[0] += gxx * x + gxy * y;
+        rhs[1] += gxy * x + gyy * y;
+        ++used;
+      }
+    }
+    A(1, 0) = A(0, 1);
+    const double det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
+    if (used < 20 || !(det > 1e-9 * (A(0, 0) + A(1, 1)) * (A(0, 0) + A(1, 1)))) return false;
+    const cv::Vec2d next = A.inv() * rhs;
+    const cv::Point2d q(next[0], next[1]);
+    const double step = cv::norm(q - p);
+    p = q;
+    if (step < 1e-4) break;
+  }
+  if (cv::norm(p - cv::Point2d(*corner)) > 1.5) return false;
+  *corner = cv::Point2f(static_cast<float>(p.x), static_cast<float>(p.y));
+  return true;
+}
+
 }  // namespace
 
 cv::Ptr<cv::aruco::CharucoBoard> openCVCharucoBoard(const BoardSpec& board) {
@@ -102,10 +161,10 @@ Detection detectCharuco(const cv::Mat& gray, const BoardSpec& board,
     const int id = cv_ids[k];
     cv::Point2f p = cv_corners[k];
     if (options.subpix) {
-      // OpenCV's corner comes from its own cornerSubPix, whose window can reach the corners of
-      // the markers beside it when the white margin is a few pixels wide (seen: 4-7 px off on
-      // tilted renders, 0.7 px RMS). Start instead from the homography of the two markers beside
-      // the corner and refine in a window that stays inside the margin's clean X junction.
+      // OpenCV's corner comes from its own cornerSubPix, whose window reaches the markers beside
+      // it when the white margin is a few pixels wide (0.7 px RMS from the truth on tilted
+      // renders, single corners 4-7 px off). Start instead from the homography of the two
+      // markers beside the corner and refine over the corner's own edge pixels (refineOnCross).
       std::vector<cv::Point2f> board_xy, image_xy;
       for (int marker : cv_board->nearestMarkerIdx[static_cast<size_t>(id)]) {
         const int m = marker_index[static_cast<size_t>(marker)];
@@ -130,19 +189,10 @@ Detection detectCharuco(const cv::Mat& gray, const BoardSpec& board,
       double margin_px = std::numeric_limits<double>::infinity();
       for (size_t i = 1; i < mapped.size(); ++i)
         margin_px = std::min(margin_px, cv::norm(mapped[i] - mapped[0]));
-      const int half = std::min(11, static_cast<int>(0.6 * margin_px));
-      if (half < 2) continue;
       p = mapped[0];
-      if (p.x < half + 1 || p.y < half + 1 || p.x > gray.cols - half - 2 ||
-          p.y > gray.rows - half - 2)
+      if (p.x < 2 || p.y < 2 || p.x > gray.cols - 3 || p.y > gray.rows - 3) continue;
+      if (!refineOnCross(gray, cv::Matx33d(H), margin, board.spacing_mm, margin_px / margin, &p))
         continue;
-      std::vector<cv::Point2f> one{p};
-      cv::cornerSubPix(
-          gray, one, cv::Size(half, half), cv::Size(-1, -1),
-          cv::TermCriteria(cv::TermCriteria::COUNT + cv::TermCriteria::EPS, 100, 1e-4));
-      // A corner that runs off (the estimate was poor or the junction is not clean) is left out.
-      if (cv::norm(one[0] - p) > 0.5 * half) continue;
-      p = one[0];
     }
     d.ids.push_back(id);
     d.points.push_back(p);

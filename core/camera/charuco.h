@@ -25,11 +25,12 @@ struct CharucoDetectOptions {
   // Look again for the markers the first pass missed where the board layout puts them
   // (cv::aruco::refineDetectedMarkers).
   bool refine_markers = true;
-  // Each corner from the homography of the two markers beside it, refined by cornerSubPix in a
-  // window that stays inside the white margin around the markers, to a tight tolerance. False:
-  // OpenCV's interpolateCornersCharuco corners as they are (on tilted renders of the virtual rig
-  // 0.7 px RMS from the truth, some corners 4-7 px off on a marker's corner; with it
-  // ~0.06 px: tests/camera/charuco_test.cpp).
+  // Each corner placed by the homography of the two markers beside it and refined like
+  // cornerSubPix (every edge pixel's gradient orthogonal to the corner), over the pixels of the
+  // corner's two edge lines only, up to ~half a square away, so the markers' edges never take
+  // part. False: OpenCV's interpolateCornersCharuco corners as they are. On tilted renders of the
+  // virtual rig: 0.046 px RMS from the truth, OpenCV's 0.69 px (its refinement window reaches
+  // the markers; tests/camera/charuco_test.cpp).
   bool subpix = true;
 };
 
