@@ -371,6 +371,18 @@ const std::vector<Command>& commands() {
        "found, reference_found, rms_px, reference_rms_px (against the true corners), method,\n"
        "board, width, height.\n",
        runBenchDetect},
+      {"bench render", "measure the virtual camera's rendering speed (frames/s)",
+       "usage: stria bench render [--rig NAME|FILE] [--frames N] [--threads T] [--json]\n"
+       "\n"
+       "Renders the rig's camera frame (default: the paper rig, 1280x1024) of the board at\n"
+       "750 mm over the rig's table and prism, with blur and noise, N times (default 10) on T\n"
+       "threads (default 2) and on one thread, the board alone, and that frame's floor: one\n"
+       "ray-plane intersection and one shade per pixel (no edges, blur or noise). The fastest\n"
+       "run of each counts. JSON: fps (board + table + prism, T threads), board_fps,\n"
+       "fps_1_thread, limit_fps (the floor, T threads), ratio (fps / limit_fps), width, height,\n"
+       "threads, frames, rig, frame_cpu_ms and frame_cpu_ms_1_thread (CPU time of one frame, all\n"
+       "threads), limit_cpu_ms, load_average (other work on the machine lowers the frames/s).\n",
+       runBenchRender},
       {"camera list", "list the cameras Aravis (GigE Vision, USB3 Vision) and V4L2 see",
        "usage: stria camera list [--json]\n"
        "\n"
