@@ -1943,12 +1943,12 @@ Move now?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+65"/>
+        <location line="+68"/>
         <source>RMS</source>
         <translation>RMS</translation>
     </message>
     <message>
-        <location line="-64"/>
+        <location line="-67"/>
         <source>Held-out RMS</source>
         <translation>留出验证 RMS</translation>
     </message>
@@ -2018,17 +2018,17 @@ Move now?</source>
         <translation>偏移 e = %1 mm，入射角 beta = %2°（固定）</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <source>Galvo repeatability</source>
-        <translation>振镜重复性</translation>
+        <location line="+3"/>
+        <source>Plane angle scatter</source>
+        <translation>光平面角度离散</translation>
     </message>
     <message>
-        <location line="+0"/>
-        <source>%1 mdeg (1 sigma of the plane angles about phi(U))</source>
-        <translation>%1 毫度（各平面角相对 phi(U) 的 1 sigma）</translation>
+        <location line="+1"/>
+        <source>%1 mdeg (1 sigma of the plane angles about phi(U): board-pose error and galvo repeatability together, an upper bound on the galvo&apos;s own)</source>
+        <translation>%1 mdeg（各光平面角度相对 phi(U) 的 1 sigma：标定板位姿误差与振镜重复性之和，是振镜自身重复性的上限）</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Solve time</source>
         <translation>求解时间</translation>
     </message>
@@ -4641,7 +4641,7 @@ TCP 偏移 (%3, %4, %5) mm，转角 %6 度</translation>
 <context>
     <name>stria::gui::ScanDialog</name>
     <message>
-        <location filename="../app/gui/scan_dialog.cpp" line="+36"/>
+        <location filename="../app/gui/scan_dialog.cpp" line="+37"/>
         <source>Scan</source>
         <translation>扫描</translation>
     </message>
@@ -4746,7 +4746,7 @@ TCP 偏移 (%3, %4, %5) mm，转角 %6 度</translation>
         <translation>正在扫描...</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+50"/>
         <source>%1 frames, %2 valid points of %3; processing %4 frames/s.
 Frames: %5
 Cloud: %6</source>
@@ -5245,7 +5245,7 @@ In base: %1, %2, %3 mm</source>
     </message>
 </context>
 <context>
-    <name>stria::handeye</name>
+    <name>stria::handeye::Method</name>
     <message>
         <location filename="../core/handeye/methods.cpp" line="+11"/>
         <source>Linear (paper)</source>

@@ -87,6 +87,10 @@ void printHuman(const ops::DemoResult& r, const sim::Rig& rig) {
         "plane %.4f mm, "
         "point error %.4f mm RMS, flatness %.4f mm\n",
         s.table.points, s.table.rms_to_plane_mm, s.table.point_rms_mm, s.table.flatness_mm);
+    std::printf(
+        "  the same frames with a perfect calibration (true camera and planes): %.4f mm RMS to "
+        "the plane, the floor of stripe noise and galvo jitter; Stria's / floor = %.2f\n",
+        s.floor.rms_to_plane_mm, s.floor_ratio);
     std::printf("  cloud: %s\n", s.cloud_file.c_str());
   }
   if (r.handeye) printHandEyeAccuracy(*r.handeye);
@@ -197,7 +201,10 @@ int runDemo(Args& args) {
                   {{"points", s.table.points},
                    {"rms_to_true_plane_mm", s.table.rms_to_plane_mm},
                    {"point_error_rms_mm", s.table.point_rms_mm},
-                   {"flatness_mm", s.table.flatness_mm}}}};
+                   {"flatness_mm", s.table.flatness_mm}}},
+                 {"plate_rms_mm", s.table.rms_to_plane_mm},
+                 {"floor_rms_mm", s.floor.rms_to_plane_mm},
+                 {"floor_ratio", s.floor_ratio}};
   }
   if (r.laser) {
     const auto& l = *r.laser;

@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QDateTime>
 #include <QDir>
+#include <QLibraryInfo>
 #include <QLocale>
 #include <QPointer>
 #include <QSettings>
@@ -22,11 +23,14 @@ namespace stria::gui {
 
 std::string installTranslation(const std::string& locale) {
   static QTranslator* translator = nullptr;
-  if (translator) {
-    QCoreApplication::removeTranslator(translator);
-    delete translator;
-    translator = nullptr;
-  }
+  // Qt's own strings (dialog buttons, file dialogs): Debian's qttranslations5-l10n.
+  static QTranslator* qt_translator = nullptr;
+  for (QTranslator** t : {&translator, &qt_translator})
+    if (*t) {
+      QCoreApplication::removeTranslator(*t);
+      delete *t;
+      *t = nullptr;
+    }
   QString name = QString::fromStdString(locale);
   if (name.isEmpty()) name = QSettings().value("language").toString();
   if (name.isEmpty()) name = QLocale::system().name();
@@ -39,6 +43,14 @@ std::string installTranslation(const std::string& locale) {
     return "en";
   }
   QCoreApplication::installTranslator(translator);
+  qt_translator = new QTranslator;
+  if (qt_translator->load("qtbase_" + name, QLibraryInfo::location(QLibraryInfo::TranslationsPath)))
+    QCoreApplication::installTranslator(qt_translator);
+  else
+    std::fprintf(stderr,
+                 "stria: Qt's own %s translation (qtbase_%s.qm, Debian package "
+                 "qttranslations5-l10n) not found; Qt's dialog buttons stay English\n",
+                 name.toStdString().c_str(), name.toStdString().c_str());
   return name.toStdString();
 }
 

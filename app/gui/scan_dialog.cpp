@@ -19,6 +19,7 @@
 #include "core/ops/capture.h"
 #include "core/ops/live_scan.h"
 #include "core/ops/scan.h"
+#include "core/scan/cloud_io.h"
 
 namespace stria::gui {
 namespace fs = std::filesystem;
@@ -134,7 +135,7 @@ void ScanDialog::startScan() {
     return;
   }
   const fs::path session = workbench_.sessionDir();
-  const fs::path calib_file = workbench_.calibrationFile();
+  const RigCalibration calibration = *calib;  // in memory: the task runs on another thread
   const ops::CaptureDevices devices = workbench_.devices();
   delete task_;
   task_ = new Task(this);
@@ -167,16 +168,17 @@ void ScanDialog::startScan() {
                                 run->live->setLaserOff(off, plan.exposure_factor);
                               });
     run->sweep_dir = dir;
-    // The saved sweep through the same operation as `stria scan`, so the file equals the CLI's.
-    ops::ScanOptions scan;
-    scan.calib = calib_file;
-    scan.session = session;
-    scan.scan_name = dir.filename().string();
-    scan.frame = frame;
-    scan.out = session / "clouds" / (dir.filename().string() + ".ply");
-    fs::create_directories(scan.out.parent_path());
-    run->cloud_file = scan.out;
-    run->result = ops::scanSession(scan, scaledProgress(progress, 0.9, 1.0));
+    // The saved sweep through the same operation as `stria scan` (on the calibration on show),
+    // so the cloud equals the CLI's; it is saved in the session.
+    const ops::ScanOptions defaults;
+    const ops::ScanSweep sweep = ops::readScanSweep(
+        session, dir.filename().string(), defaults.channel, calibration.camera->model.width,
+        calibration.camera->model.height, scaledProgress(progress, 0.9, 0.95));
+    run->result = ops::scanFrames(sweep, calibration, frame, defaults.stripe,
+                                  scaledProgress(progress, 0.95, 1.0));
+    run->cloud_file = session / "clouds" / (dir.filename().string() + ".ply");
+    fs::create_directories(run->cloud_file.parent_path());
+    writeCloud(run->cloud_file, run->result.cloud);
   });
 }
 

@@ -85,9 +85,11 @@ struct GalvoCalibration {
   double paper_rms_mm = 0;
   double paper_holdout_rms_mm = std::numeric_limits<double>::quiet_NaN();
   double normal_spread_rad = 0;  // RMS angle of the plane normals about their mean (scan extent)
-  // Estimated angle repeatability of the galvo (1 sigma of the per-voltage beam angles about
-  // phi(U), rad; a phi(U) of too low a degree shows up here too); 0 when there are too few
-  // voltages to tell or the scatter is all plane-fit noise.
+  // Scatter of the per-voltage beam angles about phi(U) beyond plane-fit noise (1 sigma, rad): the
+  // galvo's non-repeatability AND every board-pose error, which dominates on a good galvo (the
+  // paper rig: 6.8 mdeg reported for a galvo of 1 mdeg), so it bounds the galvo's own from above;
+  // a phi(U) of too low a degree shows up here too. 0 when there are too few voltages to tell or
+  // the scatter is all plane-fit noise. JSON phi_jitter_rad (name kept for scripts).
   double phi_jitter_rad = 0;
 };
 

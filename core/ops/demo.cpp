@@ -4,11 +4,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/io/calibration_file.h"
 #include "core/io/session.h"
 #include "core/ops/calibrate_galvo.h"
 #include "core/ops/scan.h"
 #include "core/ops/simulate.h"
+#include "core/scan/cloud_io.h"
 #include "core/sim/fixed_laser_capture.h"
+#include "core/sim/galvo_sim.h"
 #include "core/sim/ground_truth.h"
 
 namespace stria::ops {
@@ -165,20 +168,35 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   g.between_camera_frame = galvoPlaneErrors(o.rig, gr.calibration.model, between, R_frame);
   r.galvo = g;
   if (o.scan_steps > 0) {
-    ScanOptions sc;
-    sc.calib = r.calibration_file;
-    sc.session = r.session_dir;
-    sc.out = o.work_dir / "scan.ply";
-    const ScanResult sr = scanSession(sc, scaledProgress(progress, 0.9 * e0, e0));
+    // The same operation as `stria scan`, on frames read once and processed twice.
+    const RigCalibration calib = readCalibration(r.calibration_file);
+    const ScanOptions sc;
+    const ScanSweep sweep =
+        readScanSweep(r.session_dir, "", sc.channel, calib.camera->model.width,
+                      calib.camera->model.height, scaledProgress(progress, 0.9 * e0, 0.95 * e0));
+    const ScanResult sr = scanFrames(sweep, calib, "cam", sc.stripe);
     ScanAccuracy s;
     s.frames = sr.frames;
     s.points = sr.cloud.size();
     s.valid_points = sr.cloud.validCount();
     s.frames_per_second = sr.frames_per_second;
-    s.cloud_file = sc.out;
+    s.cloud_file = o.work_dir / "scan.ply";
+    writeCloud(s.cloud_file, sr.cloud);
     // The table on its own: within 3 mm of its true plane (the prism stands 40 mm tall) and more
     // than 5 mm outside the prism's footprint (its edges and the stripe's step onto it).
     s.table = tableScanErrors(sr.cloud, o.rig, 3.0, kTableMarginMm);
+    // Scoring only: the truth triangulates the same frames (the calibration never sees it).
+    const OrganizedCloud perfect = processScanFrames(
+        sweep.frames, o.rig.camera.model,
+        [&](double u) {
+          const sim::LaserSheet sheet =
+              sim::laserSheetAtAngle(o.rig, sim::mirrorAngle(o.rig.galvo, u));
+          return Plane{sheet.normal, sheet.d};
+        },
+        sc.stripe, scaledProgress(progress, 0.95 * e0, e0));
+    s.floor = tableScanErrors(perfect, o.rig, 3.0, kTableMarginMm);
+    s.floor_ratio =
+        s.floor.rms_to_plane_mm > 0 ? s.table.rms_to_plane_mm / s.floor.rms_to_plane_mm : 0;
     r.scan = s;
   }
   if (!experiments) return r;

@@ -66,6 +66,10 @@ struct ScanAccuracy {
   size_t points = 0, valid_points = 0;
   double frames_per_second = 0;
   SurfaceErrors table;  // the rig's table, a flat plate across the field
+  // The same frames with a perfect calibration (the true camera, each voltage's true jitter-free
+  // plane): the floor that stripe noise and galvo jitter leave, which no calibration removes.
+  SurfaceErrors floor;
+  double floor_ratio = 0;  // table.rms_to_plane_mm / floor.rms_to_plane_mm
   std::filesystem::path cloud_file;
 };
 

@@ -83,4 +83,12 @@ OrganizedCloud processScanFrames(const std::vector<ScanFrame>& frames, const Cam
       frames, camera, [&](const ScanFrame&) { return laser; }, stripe, progress);
 }
 
+OrganizedCloud processScanFrames(const std::vector<ScanFrame>& frames, const CameraModel& camera,
+                                 const std::function<Plane(double voltage)>& plane_at,
+                                 StripeOptions stripe, const Progress& progress) {
+  if (frames.empty()) throw std::invalid_argument("scan: no frames");
+  return processFrames(
+      frames, camera, [&](const ScanFrame& f) { return plane_at(f.voltage); }, stripe, progress);
+}
+
 }  // namespace stria

@@ -2,6 +2,7 @@
 // Scan frames -> organized cloud (Eq. 4): per frame the stripe centres, each undistorted into a
 // camera ray and intersected with the laser plane at that frame's voltage. One cloud row per
 // frame, one column per image line; frames are processed in parallel.
+#include <functional>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -30,6 +31,12 @@ OrganizedCloud processScanFrames(const std::vector<ScanFrame>& frames, const Cam
 OrganizedCloud processScanFrames(const std::vector<ScanFrame>& frames, const CameraModel& camera,
                                  const Plane& laser, StripeOptions stripe,
                                  const Progress& progress = {});
+
+// Any plane per voltage (camera frame, unit normal): e.g. a perfect calibration's true planes,
+// to measure the floor the rest of the chain leaves.
+OrganizedCloud processScanFrames(const std::vector<ScanFrame>& frames, const CameraModel& camera,
+                                 const std::function<Plane(double voltage)>& plane_at,
+                                 StripeOptions stripe, const Progress& progress = {});
 
 // One frame into row `row` of `cloud` (which must have the matching width).
 void processScanFrame(const ScanFrame& frame, const CameraModel& camera, const GalvoModel& galvo,

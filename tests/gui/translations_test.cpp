@@ -4,8 +4,10 @@
 // translation) and keeps every placeholder of its sources.
 #include <gtest/gtest.h>
 
+#include <QAbstractButton>
 #include <QCoreApplication>
 #include <QFile>
+#include <QMessageBox>
 #include <QRegularExpression>
 #include <QSet>
 #include <QString>
@@ -242,6 +244,20 @@ TEST(Translations, PlaceholdersAreKept) {
     }
   }
   EXPECT_TRUE(bad.isEmpty()) << report("lose or add placeholders", bad, messages.size());
+}
+
+// Qt's own strings follow the language too: a message box's Yes / No buttons are Chinese.
+TEST(Translations, QtsOwnDialogButtonsAreChinese) {
+  EnglishAfterwards restore;
+  ASSERT_EQ(installTranslation("zh_CN"), "zh_CN");
+  QMessageBox box(QMessageBox::Question, "t", "q", QMessageBox::Yes | QMessageBox::No);
+  const QString yes = box.button(QMessageBox::Yes)->text();
+  const QString no = box.button(QMessageBox::No)->text();
+  EXPECT_TRUE(hasHan(yes)) << yes.toStdString();
+  EXPECT_TRUE(hasHan(no)) << no.toStdString();
+  ASSERT_EQ(installTranslation("en"), "en");
+  QMessageBox english(QMessageBox::Question, "t", "q", QMessageBox::Yes | QMessageBox::No);
+  EXPECT_FALSE(hasHan(english.button(QMessageBox::Yes)->text()));
 }
 
 }  // namespace

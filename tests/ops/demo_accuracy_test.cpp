@@ -54,5 +54,33 @@ TEST(DemoAccuracy, SeveralSeedsStayWithinTargets) {
   }
 }
 
+// The scan judged against its floor: the same frames triangulated with a perfect calibration
+// (the true camera and planes) leave the stripe noise and galvo jitter no calibration removes;
+// Stria's calibration adds the rest.
+TEST(DemoAccuracy, ScanIsJudgedAgainstThePerfectCalibrationFloor) {
+  test::TempDir tmp;
+  DemoOptions o;
+  o.rig = sim::builtinPaperRig();
+  o.seed = 1;
+  o.camera_views = 12;
+  o.cross_validate = false;
+  o.scan_steps = 120;
+  o.handeye_poses = 0;
+  o.work_dir = tmp / "demo";
+  const DemoResult r = runDemo(o);
+  ASSERT_TRUE(r.scan);
+  const ScanAccuracy& s = *r.scan;
+  std::printf(
+      "table %.4f mm RMS, perfect-calibration floor %.4f mm, ratio %.2f (%zu / %zu points)\n",
+      s.table.rms_to_plane_mm, s.floor.rms_to_plane_mm, s.floor_ratio, s.table.points,
+      s.floor.points);
+  EXPECT_GT(s.floor.points, 1000u);
+  EXPECT_GT(s.floor.rms_to_plane_mm, 0.02);  // stripe noise and the rig's galvo jitter
+  EXPECT_LT(s.floor.rms_to_plane_mm, 0.09);
+  EXPECT_NEAR(s.floor_ratio, s.table.rms_to_plane_mm / s.floor.rms_to_plane_mm, 1e-12);
+  EXPECT_GT(s.floor_ratio, 0.8);  // a calibration cannot beat the truth by much (noise only)
+  EXPECT_LT(s.floor_ratio, 3.0);
+}
+
 }  // namespace
 }  // namespace stria::ops

@@ -157,8 +157,11 @@ void GalvoResultsPage::showSummary() {
     row(tr("Mirror"),
         tr("offset e = %1 mm, incidence beta = %2 deg (held fixed)")
             .arg(number(m.mirror_offset_mm, 3), number(m.mirror_angle_rad * kDeg, 1)));
-  row(tr("Galvo repeatability"), tr("%1 mdeg (1 sigma of the plane angles about phi(U))")
-                                     .arg(number(c.phi_jitter_rad * kDeg * 1000, 2)));
+  // Not the galvo's repeatability alone: board-pose error is in it too, and usually dominates.
+  row(tr("Plane angle scatter"),
+      tr("%1 mdeg (1 sigma of the plane angles about phi(U): board-pose error and galvo "
+         "repeatability together, an upper bound on the galvo's own)")
+          .arg(number(c.phi_jitter_rad * kDeg * 1000, 2)));
   row(tr("Solve time"), tr("%1 s").arg(number(r.seconds, 1)));
   html += QStringLiteral("</table>");
 

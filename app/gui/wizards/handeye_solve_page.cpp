@@ -45,7 +45,7 @@ HandEyeSolvePage::HandEyeSolvePage(Workbench& workbench, HandEyeWizardState& sta
   table_ = new QTableWidget(6, methodCount(), this);
   QStringList headers;
   for (const auto& m : handeye::methods())
-    headers << QCoreApplication::translate("stria::handeye", m.label);
+    headers << QCoreApplication::translate("stria::handeye::Method", m.label);
   table_->setHorizontalHeaderLabels(headers);
   table_->setVerticalHeaderLabels({tr("Save"), tr("Rotation residual RMS [deg]"),
                                    tr("Translation residual RMS [mm]"), tr("Reprojection RMS [px]"),
