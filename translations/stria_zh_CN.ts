@@ -132,6 +132,11 @@
     </message>
     <message>
         <location line="+1"/>
+        <source>ChArUco board</source>
+        <translation>ChArUco 标定板</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>Type:</source>
         <translation>类型：</translation>
     </message>
@@ -142,16 +147,22 @@
     </message>
     <message>
         <location line="+4"/>
+        <location line="+9"/>
         <source> mm</source>
         <translation> mm</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-8"/>
         <source>Spacing:</source>
         <translation>间距：</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+12"/>
+        <source>Marker:</source>
+        <translation>标记：</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>Automatic (sector based, classic as fallback)</source>
         <translation>自动（基于扇区，经典方法作后备）</translation>
     </message>
@@ -172,11 +183,11 @@
     </message>
     <message>
         <location line="+2"/>
-        <source>Chessboards count inner corners; circle grids count circles.</source>
-        <translation>棋盘格按内角点计数；圆点阵列按圆点计数。</translation>
+        <source>Chessboards count inner corners, circle grids circles and ChArUco boards squares (its views may show part of the board).</source>
+        <translation>棋盘格计内角点，圆点阵列计圆点，ChArUco 标定板计方格（其视图可只含标定板的一部分）。</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>Save as PDF...</source>
         <translation>另存为 PDF...</translation>
     </message>
@@ -206,7 +217,7 @@
         <translation>从会话继续</translation>
     </message>
     <message>
-        <location line="+82"/>
+        <location line="+96"/>
         <source>%1: printed plate %2 × %3 mm</source>
         <translation>%1：打印板面 %2 × %3 mm</translation>
     </message>

@@ -51,9 +51,11 @@ CalibrateCameraResult calibrateCameraFromImages(const CalibrateCameraOptions& o,
     const fs::path& file = o.images[i];
     reportProgress(progress, 0.8 * i / n, "detecting the board in " + file.filename().string());
     const cv::Mat image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
-    if (image.empty())
-      throw std::runtime_error("calibrate camera: '" + file.string() +
-                               "' is not a readable image (PNG, JPEG, TIFF, BMP)");
+    if (image.empty()) {
+      // One corrupt or truncated file among the views costs that view, not the calibration.
+      r.rejected.push_back({file.string(), "not a readable image (PNG, JPEG, TIFF, BMP)"});
+      continue;
+    }
     const cv::Size size = image.size();
     if (r.image_size.area() == 0) {
       r.image_size = size;
@@ -72,10 +74,13 @@ CalibrateCameraResult calibrateCameraFromImages(const CalibrateCameraOptions& o,
     observations.push_back({file.string(), det.points, det.ids});
     r.used_files.push_back(file.string());
   }
-  if (observations.size() < 3)
+  if (observations.size() < 3) {
+    std::string why;
+    for (const auto& v : r.rejected) why += "\n  '" + v.file + "': " + v.reason;
     throw std::runtime_error("calibrate camera: only " + std::to_string(observations.size()) +
                              " of " + std::to_string(n) + " images show the board " +
-                             o.board.toString() + "; at least 3 are needed");
+                             o.board.toString() + "; at least 3 are needed" + why);
+  }
 
   reportProgress(progress, 0.8, "solving");
   r.calibration = calibrateCamera(observations, o.board, r.image_size, o.flags);

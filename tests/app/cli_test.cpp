@@ -108,6 +108,33 @@ TEST(Cli, CalibrateCameraGarbageExistingFile) {
   EXPECT_NE(r.err.find("c.yaml"), std::string::npos) << r.err;
 }
 
+// One corrupt file among the 13 real views (overwritten with garbage, as a failed copy can leave
+// it) costs that view only: the other 12 calibrate, and the file is named in views_rejected.
+TEST(Cli, CalibrateCameraSkipsACorruptImage) {
+  const auto dir = test::sharedDataDir() / "opencv-left";
+  STRIA_REQUIRE_DATA(dir);
+  test::TempDir tmp;
+  int copied = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".jpg") {
+      std::filesystem::copy_file(e.path(), tmp / e.path().filename());
+      ++copied;
+    }
+  ASSERT_EQ(copied, 13);
+  const auto bad = tmp / "left07.jpg";
+  std::ofstream(bad, std::ios::binary | std::ios::trunc) << std::string(4096, 'Z');
+  const auto r =
+      runStria("calibrate camera --board chessboard:9x6:25 --json --images '" +
+               (tmp / "left*.jpg").string() + "' --out '" + (tmp / "c.yaml").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("views_used").get<int>(), 12);
+  ASSERT_EQ(j.at("views_rejected").size(), 1u) << r.out;
+  EXPECT_EQ(j["views_rejected"][0].at("file").get<std::string>(), bad.string());
+  EXPECT_NE(j["views_rejected"][0].at("reason").get<std::string>().find("not a readable image"),
+            std::string::npos);
+}
+
 TEST(Cli, CalibrateCameraJsonOnRealData) {
   const auto dir = test::sharedDataDir() / "opencv-left";
   STRIA_REQUIRE_DATA(dir);

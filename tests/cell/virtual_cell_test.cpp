@@ -15,7 +15,9 @@
 #include "core/devices/device_set.h"
 #include "core/io/laser_capture.h"
 #include "core/ops/capture.h"
+#include "core/ops/motion.h"
 #include "core/sim/virtual_cell.h"
+#include "support/board_stations.h"
 #include "support/child_process.h"
 #include "support/test_support.h"
 
@@ -149,6 +151,24 @@ TEST(VirtualCellProcess, CaptureCameraFromTheCliThroughTheCellCalibrates) {
   TempDir tmp("stria-cell-capture");
   VirtualCellProcess cell(tmp / "virtual_cell.log");
   devices::writeDeviceConfig(tmp / "cell.yaml", cell.config());
+  {
+    // The operator jogs the arm until the camera sees the board (the plan starts from there),
+    // well above the prism: the view plan knows the arm's workspace, not what stands on the
+    // table (from a start at 650-880 mm one planned view pushed the board into the prism).
+    const sim::Rig rig = sim::builtinPaperRig();
+    devices::DeviceSet real(cell.config(), sim::virtualRigFactory(rig));
+    sim::BoardViewPlanOptions views;
+    views.views = 1;
+    views.min_distance_mm = 600;
+    views.max_distance_mm = 680;
+    views.min_tilt_deg = 10;
+    views.max_tilt_deg = 20;
+    views.seed = 5;
+    const Eigen::VectorXd q = boardStations(rig, views).front();
+    ops::requireArrived(ops::moveAndSettle(
+        *real.robot(),
+        ops::MotionCommand::toJoints(q, real.robot()->speedLimits().max_joint_deg_s)));
+  }
   const std::string s = (tmp / "s").string();
   CliResult r = runStria("capture camera --devices " + (tmp / "cell.yaml").string() +
                          " --session " + s + " --board chessboard:11x8:25 --plan 12 --json");
@@ -159,7 +179,7 @@ TEST(VirtualCellProcess, CaptureCameraFromTheCliThroughTheCellCalibrates) {
                "/camera/*.png' --out " + (tmp / "calib.yaml").string() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j.at("views_used").get<int>(), 12);
+  EXPECT_EQ(j.at("views_used").get<int>(), 12) << j.at("views_rejected").dump();
   EXPECT_LT(j.at("rms_px").get<double>(), 0.1);
   EXPECT_NEAR(j.at("fx").get<double>(), 2268.5, 0.005 * 2268.5);  // the paper rig's camera
   EXPECT_EQ(cell.process().stop(), 0);

@@ -198,6 +198,21 @@ TEST(CameraWizard, PrintableBoardHasTrueSize) {
                page.savePdf(QStringLiteral("/nonexistent-folder/board.pdf")));
 }
 
+// The board page offers ChArUco: its marker size and dictionary round-trip through the page,
+// and they are asked for only when the type is ChArUco.
+TEST(CameraWizard, BoardPageTakesAChArUcoBoard) {
+  Workbench workbench;
+  workbench.setBoardSpec("charuco:12x9:30:22.5:DICT_5X5_100");
+  CameraWizard wizard(workbench);
+  CameraBoardPage& page = *wizard.boardPage();
+  EXPECT_EQ(page.boardSpec(), BoardSpec::parse("charuco:12x9:30:22.5:DICT_5X5_100"));
+  page.setBoardSpec(BoardSpec::parse("charuco:8x6:40:28:DICT_4X4_50"));
+  EXPECT_EQ(page.boardSpec().toString(),
+            BoardSpec::parse("charuco:8x6:40:28:DICT_4X4_50").toString());
+  page.setBoardSpec(BoardSpec::parse("chessboard:7x5:20"));
+  EXPECT_EQ(page.boardSpec(), BoardSpec::parse("chessboard:7x5:20"));  // no marker, no dictionary
+}
+
 TEST(CameraWizard, CapturesWithTheRobotPlanSolvesAndSaves) {
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());

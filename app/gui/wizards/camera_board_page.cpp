@@ -68,6 +68,7 @@ CameraBoardPage::CameraBoardPage(CameraWizard& wizard) : wizard_(wizard) {
   type_->addItem(tr("Chessboard"), static_cast<int>(BoardType::Chessboard));
   type_->addItem(tr("Circle grid"), static_cast<int>(BoardType::Circles));
   type_->addItem(tr("Asymmetric circle grid"), static_cast<int>(BoardType::AsymmetricCircles));
+  type_->addItem(tr("ChArUco board"), static_cast<int>(BoardType::Charuco));
   form->addRow(tr("Type:"), type_);
   cols_ = new QSpinBox(board_box);
   rows_ = new QSpinBox(board_box);
@@ -83,6 +84,21 @@ CameraBoardPage::CameraBoardPage(CameraWizard& wizard) : wizard_(wizard) {
   spacing_->setDecimals(3);
   spacing_->setSuffix(tr(" mm"));
   form->addRow(tr("Spacing:"), spacing_);
+  // ChArUco only: the markers inside the white squares (docs/boards.md).
+  charuco_row_ = new QWidget(board_box);
+  auto* charuco = new QHBoxLayout(charuco_row_);
+  charuco->setContentsMargins(0, 0, 0, 0);
+  marker_ = new QDoubleSpinBox(charuco_row_);
+  marker_->setRange(0.5, 500);
+  marker_->setDecimals(3);
+  marker_->setSuffix(tr(" mm"));
+  dictionary_ = new QComboBox(charuco_row_);
+  for (const CharucoDictionary& d : charucoDictionaries())
+    dictionary_->addItem(QString::fromLatin1(d.name), QString::fromLatin1(d.name));
+  charuco->addWidget(new QLabel(tr("Marker:"), charuco_row_));
+  charuco->addWidget(marker_);
+  charuco->addWidget(dictionary_, 1);
+  form->addRow(charuco_row_);
   detector_ = new QComboBox(board_box);
   detector_->addItem(tr("Automatic (sector based, classic as fallback)"),
                      static_cast<int>(ChessboardDetector::Auto));
@@ -90,7 +106,9 @@ CameraBoardPage::CameraBoardPage(CameraWizard& wizard) : wizard_(wizard) {
   detector_->addItem(tr("Classic only"), static_cast<int>(ChessboardDetector::Classic));
   form->addRow(tr("Detector:"), detector_);
   auto* hint =
-      new QLabel(tr("Chessboards count inner corners; circle grids count circles."), board_box);
+      new QLabel(tr("Chessboards count inner corners, circle grids circles and ChArUco boards "
+                    "squares (its views may show part of the board)."),
+                 board_box);
   hint->setWordWrap(true);
   form->addRow(hint);
   auto* board_layout = new QHBoxLayout(board_box);
@@ -136,6 +154,10 @@ CameraBoardPage::CameraBoardPage(CameraWizard& wizard) : wizard_(wizard) {
   connect(rows_, QOverload<int>::of(&QSpinBox::valueChanged), this, &CameraBoardPage::boardChanged);
   connect(spacing_, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
           &CameraBoardPage::boardChanged);
+  connect(marker_, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
+          &CameraBoardPage::boardChanged);
+  connect(dictionary_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+          &CameraBoardPage::boardChanged);
   connect(pdf, &QPushButton::clicked, this, &CameraBoardPage::choosePdf);
   connect(svg, &QPushButton::clicked, this, &CameraBoardPage::chooseSvg);
   connect(browse, &QPushButton::clicked, this, &CameraBoardPage::browseSession);
@@ -157,6 +179,10 @@ BoardSpec CameraBoardPage::boardSpec() const {
   b.cols = cols_->value();
   b.rows = rows_->value();
   b.spacing_mm = spacing_->value();
+  if (b.type == BoardType::Charuco) {
+    b.marker_mm = marker_->value();
+    b.dictionary = dictionary_->currentData().toString().toStdString();
+  }
   return b;
 }
 
@@ -165,6 +191,11 @@ void CameraBoardPage::setBoardSpec(const BoardSpec& board) {
   cols_->setValue(board.cols);
   rows_->setValue(board.rows);
   spacing_->setValue(board.spacing_mm);
+  // A ChArUco default that fits any square: markers at 3/4 of it, 5x5 bits.
+  marker_->setValue(board.type == BoardType::Charuco ? board.marker_mm : 0.75 * board.spacing_mm);
+  const int d = dictionary_->findData(
+      QString::fromStdString(board.type == BoardType::Charuco ? board.dictionary : "DICT_5X5_100"));
+  if (d >= 0) dictionary_->setCurrentIndex(d);
   boardChanged();
 }
 
@@ -197,6 +228,7 @@ void CameraBoardPage::boardChanged() {
     valid = false;
   }
   detector_->setEnabled(b.type == BoardType::Chessboard);
+  charuco_row_->setVisible(b.type == BoardType::Charuco);
   preview_->setBoard(b, valid);
   if (valid) {
     const QSizeF plate = boardPlate(b).size_mm;

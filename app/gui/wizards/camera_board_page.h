@@ -55,6 +55,9 @@ class CameraBoardPage : public QWizardPage {
   QSpinBox* cols_;
   QSpinBox* rows_;
   QDoubleSpinBox* spacing_;
+  QDoubleSpinBox* marker_;  // ChArUco: the markers' side
+  QComboBox* dictionary_;   // ChArUco: the marker dictionary
+  QWidget* charuco_row_ = nullptr;
   QComboBox* detector_;
   BoardPreview* preview_;
   QLabel* size_label_;
