@@ -56,6 +56,7 @@ void writeCameraSection(cv::FileStorage& fs, const CameraSection& c) {
   writeYamlString(fs, "board", c.board);
   writeYamlString(fs, "flags", c.flags);
   writeYamlString(fs, "solved_at", c.solved_at);
+  writeProvenance(fs, c.provenance);
   fs.endWriteStruct();
 }
 
@@ -107,6 +108,7 @@ CameraSection readCameraSection(const YamlMap& map) {
   c.board = map.getString("board", "");
   c.flags = map.getString("flags", "");
   c.solved_at = map.getString("solved_at", "");
+  c.provenance = readProvenance(map);
   return c;
 }
 
@@ -154,6 +156,43 @@ RigCalibration readCalibration(const std::filesystem::path& path) {
   if (top.has("handeye")) rig.handeye = readHandEyeSection(top.getMap("handeye"));
   if (top.has("tool")) rig.tool = readToolSection(top.getMap("tool"));
   return rig;
+}
+
+namespace {
+
+template <typename Section, typename Writer>
+std::string hashOf(Section copy, Writer write) {
+  copy.provenance = Provenance{};
+  cv::FileStorage fs(
+      ".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+  write(fs, copy);
+  return contentHash(fs.releaseAndGetString());
+}
+
+}  // namespace
+
+std::string sectionHash(const CameraSection& s) { return hashOf(s, writeCameraSection); }
+std::string sectionHash(const GalvoSection& s) { return hashOf(s, writeGalvoSection); }
+std::string sectionHash(const LaserSection& s) { return hashOf(s, writeLaserSection); }
+std::string sectionHash(const HandEyeSection& s) { return hashOf(s, writeHandEyeSection); }
+std::string sectionHash(const ToolSection& s) { return hashOf(s, writeToolSection); }
+
+std::string sectionHash(const RigCalibration& rig, std::string_view name) {
+  if (name == "camera") return rig.camera ? sectionHash(*rig.camera) : "";
+  if (name == "galvo") return rig.galvo ? sectionHash(*rig.galvo) : "";
+  if (name == "laser") return rig.laser ? sectionHash(*rig.laser) : "";
+  if (name == "handeye") return rig.handeye ? sectionHash(*rig.handeye) : "";
+  if (name == "tool") return rig.tool ? sectionHash(*rig.tool) : "";
+  throw std::invalid_argument("calibration: no section named '" + std::string(name) + "'");
+}
+
+const Provenance* sectionProvenance(const RigCalibration& rig, std::string_view name) {
+  if (name == "camera") return rig.camera ? &rig.camera->provenance : nullptr;
+  if (name == "galvo") return rig.galvo ? &rig.galvo->provenance : nullptr;
+  if (name == "laser") return rig.laser ? &rig.laser->provenance : nullptr;
+  if (name == "handeye") return rig.handeye ? &rig.handeye->provenance : nullptr;
+  if (name == "tool") return rig.tool ? &rig.tool->provenance : nullptr;
+  throw std::invalid_argument("calibration: no section named '" + std::string(name) + "'");
 }
 
 RigCalibration calibrationToUpdate(const std::filesystem::path& out,

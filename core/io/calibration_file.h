@@ -8,6 +8,8 @@
 //      image_width, image_height, fx, fy, cx, cy, dist: [k1, k2, p1, p2, k3],
 //      camera_matrix, distortion_coefficients (opencv-matrix copies, must agree if present),
 //      std_fx, std_fy, std_cx, std_cy, std_dist: [5], rms_px, views_used, board, flags, solved_at
+//   every section may hold a `provenance` map: what it was computed from (provenance.h); a
+//   section without one (older files) reads as "unknown provenance"
 //   galvo:                       # optional section (galvo_section.h)
 //      model (paper|mirror), T_cam_galvo (16, row-major), u0, phi_coeffs, mirror_offset_mm,
 //      mirror_angle_rad, voltages, plane_rms_mm, phi_residuals_rad, rms_mm, holdout_rms_mm,
@@ -29,6 +31,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace stria {
 
@@ -43,6 +46,7 @@ struct CameraSection {
   std::string board;      // board spec string, e.g. "chessboard:9x6:25"
   std::string flags;      // e.g. "fix_aspect_ratio zero_tangent k3"
   std::string solved_at;  // ISO 8601 UTC
+  Provenance provenance;  // what it was computed from (provenance.h)
 };
 
 struct RigCalibration {
@@ -73,6 +77,23 @@ RigCalibration readCalibration(const std::filesystem::path& path);
 // `in_calib`, the input as read.
 RigCalibration calibrationToUpdate(const std::filesystem::path& out,
                                    const std::filesystem::path& in, const RigCalibration& in_calib);
+
+// The sections a calibration file can hold, in chain order.
+inline constexpr const char* kCalibrationSections[] = {"camera", "galvo", "laser", "handeye",
+                                                       "tool"};
+
+// A section's content hash (provenance.h): 64-bit FNV-1a of its YAML text exactly as
+// writeCalibration writes it, without its provenance map; so any change of a value (or of its
+// solved_at) changes it, and a write + read keeps it. sectionHash(rig, name) is "" when `rig` has
+// no such section; it throws std::invalid_argument for a name not in kCalibrationSections.
+std::string sectionHash(const CameraSection& section);
+std::string sectionHash(const GalvoSection& section);
+std::string sectionHash(const LaserSection& section);
+std::string sectionHash(const HandEyeSection& section);
+std::string sectionHash(const ToolSection& section);
+std::string sectionHash(const RigCalibration& rig, std::string_view section);
+// The section's provenance, nullptr when `rig` has no such section (same names as above).
+const Provenance* sectionProvenance(const RigCalibration& rig, std::string_view section);
 
 // The current time as "YYYY-MM-DDTHH:MM:SSZ".
 std::string utcNowIso8601();

@@ -26,6 +26,7 @@ void writeGalvoSection(cv::FileStorage& fs, const GalvoSection& s) {
   fs << "other_rms_mm" << s.other_rms_mm;
   if (std::isfinite(s.other_holdout_rms_mm)) fs << "other_holdout_rms_mm" << s.other_holdout_rms_mm;
   writeYamlString(fs, "solved_at", s.solved_at);
+  writeProvenance(fs, s.provenance);
   fs.endWriteStruct();
 }
 
@@ -57,6 +58,7 @@ GalvoSection readGalvoSection(const YamlMap& m) {
   s.other_holdout_rms_mm =
       m.has("other_holdout_rms_mm") ? m.getReal("other_holdout_rms_mm") : std::nan("");
   s.solved_at = m.getString("solved_at", "");
+  s.provenance = readProvenance(m);
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/galvo/galvo_model.h"
+#include "core/io/provenance.h"
 #include "core/io/yaml_util.h"
 
 namespace stria {
@@ -19,6 +20,7 @@ struct GalvoSection {
   std::string other_model;                // the model not chosen, for the record ("" if none)
   double other_rms_mm = 0, other_holdout_rms_mm = 0;
   std::string solved_at;
+  Provenance provenance;  // what it was computed from (provenance.h)
 };
 
 void writeGalvoSection(cv::FileStorage& fs, const GalvoSection& section);

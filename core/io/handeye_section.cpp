@@ -46,6 +46,7 @@ void writeHandEyeSection(cv::FileStorage& fs, const HandEyeSection& s) {
   for (const auto& name : s.inconsistent_poses) cv::write(fs, name);
   fs.endWriteStruct();
   writeYamlString(fs, "solved_at", s.solved_at);
+  writeProvenance(fs, s.provenance);
   fs.endWriteStruct();
 }
 
@@ -74,6 +75,7 @@ HandEyeSection readHandEyeSection(const YamlMap& m) {
     }
   }
   s.solved_at = m.getString("solved_at", "");
+  s.provenance = readProvenance(m);
   return s;
 }
 
@@ -83,6 +85,7 @@ void writeToolSection(cv::FileStorage& fs, const ToolSection& s) {
   writeRowMajorPose(fs, "T_tool_board", s.T_tool_board);
   writeYamlString(fs, "source", s.source);
   writeYamlString(fs, "solved_at", s.solved_at);
+  writeProvenance(fs, s.provenance);
   fs.endWriteStruct();
 }
 
@@ -92,6 +95,7 @@ ToolSection readToolSection(const YamlMap& m) {
   s.T_tool_board = m.has("T_tool_board") ? getRowMajorPose(m, "T_tool_board") : Pose::Identity();
   s.source = m.getString("source", "");
   s.solved_at = m.getString("solved_at", "");
+  s.provenance = readProvenance(m);
   return s;
 }
 

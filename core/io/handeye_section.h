@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/geometry/transform.h"
+#include "core/io/provenance.h"
 #include "core/io/yaml_util.h"
 
 namespace stria {
@@ -32,6 +33,7 @@ struct HandEyeSection {
   int poses_used = 0;
   std::vector<std::string> inconsistent_poses;
   std::string solved_at;
+  Provenance provenance;  // what it was computed from (provenance.h)
 
   bool eyeToHand() const { return setup == "eye-to-hand"; }
 };
@@ -41,6 +43,7 @@ struct ToolSection {
   Pose T_tool_board = Pose::Identity();
   std::string source;
   std::string solved_at;
+  Provenance provenance;
 };
 
 void writeHandEyeSection(cv::FileStorage& fs, const HandEyeSection& section);

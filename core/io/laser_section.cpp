@@ -20,6 +20,7 @@ void writeLaserSection(cv::FileStorage& fs, const LaserSection& s) {
   fs << "points" << s.points;
   writeYamlString(fs, "channel", s.channel);
   writeYamlString(fs, "solved_at", s.solved_at);
+  writeProvenance(fs, s.provenance);
   fs.endWriteStruct();
 }
 
@@ -37,6 +38,7 @@ LaserSection readLaserSection(const YamlMap& m) {
   s.points = m.has("points") ? m.getInt("points") : 0;
   s.channel = m.getString("channel", "");
   s.solved_at = m.getString("solved_at", "");
+  s.provenance = readProvenance(m);
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/geometry/fit.h"
+#include "core/io/provenance.h"
 #include "core/io/yaml_util.h"
 
 namespace stria {
@@ -18,6 +19,7 @@ struct LaserSection {
   int poses_used = 0, points = 0;
   std::string channel;  // the images were read in: mono, red, green, blue, gray
   std::string solved_at;
+  Provenance provenance;  // what it was computed from (provenance.h)
 
   Plane plane() const { return {normal, -d_mm}; }  // as geometry's n . x + d = 0
 };

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/io/calibration_file.h"
+#include "core/ops/provenance.h"
 
 namespace stria::ops {
 namespace fs = std::filesystem;
@@ -124,6 +125,7 @@ CalibrateCameraResult calibrateCameraFromImages(const CalibrateCameraOptions& o,
     cam.board = o.board.toString();
     cam.flags = flagsText(o.flags);
     cam.solved_at = utcNowIso8601();
+    cam.provenance = cameraProvenance(o, r.used_files);
     calib.camera = cam;
     calib.software_version.clear();  // written as this version
     writeCalibration(*o.out, calib);

@@ -13,6 +13,7 @@
 #include "core/io/calibration_file.h"
 #include "core/io/laser_capture.h"
 #include "core/io/session.h"
+#include "core/ops/provenance.h"
 #include "core/ops/step_files.h"
 #include "core/stripe/background.h"
 #include "core/stripe/laser_channel.h"
@@ -239,6 +240,12 @@ CalibrateGalvoResult solveGalvo(const std::vector<GalvoPoseImages>& poses,
   section.other_rms_mm = r.other.rms_mm;
   section.other_holdout_rms_mm = r.other.holdout_rms_mm;
   section.solved_at = utcNowIso8601();
+  section.provenance = newProvenance(
+      toString(section.model.type),
+      std::string("choose_better_model=") + (o.choose_better_model ? "1" : "0") +
+          " quadratic_phi=" + (o.quadratic_phi ? "1" : "0") +
+          " inlier_threshold_mm=" + formatReal(o.inlier_threshold_mm) +
+          " model_jitter=" + (o.model_jitter ? "1" : "0") + " channel=" + toString(o.channel));
   reportProgress(progress, 1.0, "done");
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;
@@ -248,6 +255,10 @@ RigCalibration withGalvoResult(RigCalibration calib, const CameraSection& camera
                                const CalibrateGalvoResult& result) {
   calib.camera = camera;  // the planes belong to the camera they were solved with
   calib.galvo = result.section;
+  // Provenance: the camera section the planes were solved with (a solve without one, from
+  // older code, stays without provenance).
+  if (calib.galvo->provenance.known())
+    calib.galvo->provenance.setInput("camera", sectionHash(camera));
   calib.software_version.clear();  // the writer's own version
   return calib;
 }
@@ -263,6 +274,7 @@ CalibrateGalvoResult calibrateGalvoFromSession(const CalibrateGalvoOptions& o,
   const BoardSpec board = sessionBoard(o.session);
   const std::vector<GalvoPoseImages> poses = readGalvoSession(o.session);
   CalibrateGalvoResult r = solveGalvo(poses, calib.camera->model, board, o, progress);
+  recordSessionCaptures(r.section.provenance, o.session, "galvo");
   // Re-read the output (it may be another file than --calib) to keep its other sections.
   const RigCalibration out = calibrationToUpdate(o.out, o.calib, calib);
   writeCalibration(o.out, withGalvoResult(out, *calib.camera, r));

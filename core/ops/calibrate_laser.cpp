@@ -13,6 +13,7 @@
 #include "core/io/calibration_file.h"
 #include "core/io/laser_capture.h"
 #include "core/io/session.h"
+#include "core/ops/provenance.h"
 #include "core/ops/step_files.h"
 #include "core/stripe/background.h"
 
@@ -192,6 +193,10 @@ CalibrateLaserResult calibrateLaserFromSession(const CalibrateLaserOptions& o,
   section.points = r.points;
   for (const auto& ch : r.channels) section.channel += (section.channel.empty() ? "" : ",") + ch;
   section.solved_at = utcNowIso8601();
+  section.provenance =
+      newProvenance("plane-fit", "inlier_threshold_mm=" + formatReal(o.inlier_threshold_mm));
+  recordSessionCaptures(section.provenance, o.session, r.source);
+  recordInputSection(section.provenance, calib, "camera");
   RigCalibration out = calibrationToUpdate(o.out, o.calib, calib);
   out.camera = calib.camera;  // the plane belongs to the camera it was solved with
   out.laser = section;
