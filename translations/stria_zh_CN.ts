@@ -871,6 +871,210 @@ Allow robot motion for this wizard?</source>
     </message>
 </context>
 <context>
+    <name>stria::gui::ChainPanel</name>
+    <message>
+        <location filename="../app/gui/chain_panel.cpp" line="+42"/>
+        <source>Camera</source>
+        <translation>相机</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Laser planes</source>
+        <translation>激光平面</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Hand-eye + tool</source>
+        <translation>手眼 + 工具</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scan</source>
+        <translation>扫描</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+92"/>
+        <source>Locate</source>
+        <translation>定位</translation>
+    </message>
+    <message>
+        <location line="-91"/>
+        <source>Move</source>
+        <translation>移动</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>camera section</source>
+        <translation>相机段</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>galvo section</source>
+        <translation>振镜段</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>laser section</source>
+        <translation>激光段</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>hand-eye section</source>
+        <translation>手眼段</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>tool section</source>
+        <translation>工具段</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Not done</source>
+        <translation>未完成</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Done</source>
+        <translation>已完成</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Stale</source>
+        <translation>已过期</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Failed</source>
+        <translation>失败</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Unknown provenance</source>
+        <translation>来源未知</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1: unknown provenance (written before Stria recorded what it was computed from)</source>
+        <translation>%1：来源未知（写入时 Stria 尚未记录其计算依据）</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1: the %2 was removed since it was computed</source>
+        <translation>%1：计算之后%2已被删除</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: the %2 changed since it was computed (hash %3, now %4)</source>
+        <translation>%1：计算之后%2已更改（哈希 %3，现为 %4）</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1: the %2 it was computed from is stale</source>
+        <translation>%1：其计算所依据的%2已过期</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>Scan...</source>
+        <translation>扫描...</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Move...</source>
+        <translation>移动...</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Calibrate...</source>
+        <translation>标定...</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>RMS %1 px</source>
+        <translation>均方根 %1 px</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>RMS %1 mm</source>
+        <translation>均方根 %1 mm</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>fixed laser</source>
+        <translation>固定激光器</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>galvo</source>
+        <translation>振镜</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>The calibration file cannot be read: %1</source>
+        <translation>无法读取标定文件：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The newest cloud is older than the calibration it needs</source>
+        <translation>最新点云早于其所依赖的标定</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The target is older than the newest cloud</source>
+        <translation>目标早于最新点云</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Solved without a tool frame: give the board mount drawing</source>
+        <translation>求解时没有工具坐标系：请提供标定板安装图</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No cloud yet</source>
+        <translation>尚无点云</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No target located yet</source>
+        <translation>尚未定位目标</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Moves are not recorded; the robot panel moves to the target</source>
+        <translation>移动不会被记录；请在机器人面板中移动到目标</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>First step</source>
+        <translation>第一步</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Needs: %1</source>
+        <translation>依赖：%1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Needs %1 first</source>
+        <translation>需先完成：%1</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Next: </source>
+        <translation>下一步：</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The chain is complete.</source>
+        <translation>标定链已完成。</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 of %2 steps done. Next: %3</source>
+        <translation>已完成 %1/%2 步。下一步：%3</translation>
+    </message>
+</context>
+<context>
     <name>stria::gui::CoverageMeter</name>
     <message>
         <location filename="../app/gui/wizards/coverage_meter.cpp" line="+48"/>
@@ -4291,6 +4495,10 @@ Move the robot?</source>
         <source>Robot %1: %2</source>
         <translation>机器人 %1：%2</translation>
     </message>
+    <message>
+        <source>Calibration chain</source>
+        <translation>标定链</translation>
+    </message>
 </context>
 <context>
     <name>stria::gui::MotionRunner</name>
@@ -4647,6 +4855,16 @@ Keep clear of the robot. STOP or Esc stops it.</source>
 TCP offset (%3, %4, %5) mm, turned %6 deg</source>
         <translation>%1%2
 TCP 偏移 (%3, %4, %5) mm，转角 %6 度</translation>
+    </message>
+    <message>
+        <source>The calibration is stale:
+%1Move with it anyway?
+
+</source>
+        <translation>标定已过期：
+%1仍要使用它移动吗？
+
+</translation>
     </message>
 </context>
 <context>

@@ -287,7 +287,7 @@ const std::vector<Command>& commands() {
        "                  --orientation CONV:a,b,c|target [--robot virtual|ur://HOST] [--yes]\n"
        "                  [--robot-model NAME|FILE] [--joint-speed DEG_S] [--rig RIG.yaml]\n"
        "                  [--workspace x0,y0,z0,x1,y1,z1] [--settle S] [--arrival-mm MM]\n"
-       "                  [--arrival-deg DEG] [--dry-run] [--json]\n"
+       "                  [--arrival-deg DEG] [--dry-run] [--allow-stale] [--json]\n"
        "\n"
        "T_base_flange = T_base_cam * T_cam_tool * inverse(T_flange_tool) (paper Eq. 12-13),\n"
        "checked with the robot's kinematics (joint limits, reach) before anything moves: a real\n"
@@ -311,6 +311,9 @@ const std::vector<Command>& commands() {
        "  --rig FILE        the virtual rig (its arm plans dry runs and drives --robot virtual)\n"
        "  --workspace BOX   refuse flange positions outside this box (base frame, mm)\n"
        "  --dry-run         plan only, even with --robot\n"
+       "  --allow-stale     plan and move even when a section of CALIB.yaml is stale (computed\n"
+       "                    from a section that changed since, `stria status`); refused without\n"
+       "                    it, naming the section and why\n"
        "  --settle S        wait at least S s after the move before checking arrival (0.2)\n"
        "  --arrival-mm MM, --arrival-deg DEG\n"
        "                    arrival tolerance, commanded vs reported flange (0.1 mm, 0.01 deg)\n"
@@ -319,6 +322,25 @@ const std::vector<Command>& commands() {
        "                    kinematics_source; after a move reported_T_base_flange,\n"
        "                    arrival_error_mm, arrival_error_deg, settle_s, motion_s\n",
        runMove},
+      {"status", "where the calibration chain stands: each step done, stale or still to do",
+       "usage: stria status --calib CALIB.yaml [--session DIR] [--json]\n"
+       "\n"
+       "The chain camera -> laser_planes (galvo or fixed laser) -> handeye_tool -> scan ->\n"
+       "locate -> move. A calibration step is not_done (no section), done, stale (a section it\n"
+       "was computed from changed since: its provenance records that section's content hash),\n"
+       "unknown (a section written without provenance) or failed (CALIB.yaml unreadable). scan,\n"
+       "locate and move come from DIR: scan is done with a cloud in DIR/clouds/, locate with a\n"
+       "target*.yaml or targets.json in DIR (or DIR/targets/); each is stale when older than\n"
+       "what it was made from. Nothing records a move: it is not_done, ready when its inputs\n"
+       "are. A missing CALIB.yaml is a chain with nothing done.\n"
+       "\n"
+       "  --session DIR     the session folder (without it scan and locate are not_done)\n"
+       "  --json            {calib, session, next, steps: [{name, state (not_done|done|stale|\n"
+       "                    failed|unknown), computed_at, inputs, reason (stale, failed,\n"
+       "                    unknown), note, ready, figure {name, value}, detail, sections:\n"
+       "                    [{name, state, hash, computed_at, reason, recorded_inputs:\n"
+       "                    [{section, hash}]}]}]}\n",
+       runStatus},
       {"extract-stripe", "sub-pixel laser stripe centres of one image",
        "usage: stria extract-stripe --image IMG [--method steger|gravity]\n"
        "                            [--direction rows|cols|auto] [--sigma PX] [--min-peak DN]\n"

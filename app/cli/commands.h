@@ -44,5 +44,6 @@ int runCaptureHandEye(Args& args);
 int runCaptureGalvo(Args& args);
 int runCaptureScan(Args& args);
 int runRobotModels(Args& args);
+int runStatus(Args& args);
 
 }  // namespace stria::cli

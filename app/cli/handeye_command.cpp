@@ -4,6 +4,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "core/ops/calibrate_handeye.h"
+#include "core/ops/provenance.h"
 
 namespace stria::cli {
 namespace {
@@ -34,7 +35,7 @@ int runCalibrateHandEye(Args& args) {
   const bool json = args.flag("--json");
   args.finish();
   checkUsage(o);
-  const auto r = ops::calibrateHandEye(o, terminalProgress(json));
+  const auto r = ops::calibrateHandEyeWithProvenance(o, terminalProgress(json));
   const bool e2h = r.setup == "eye-to-hand";
   // The log lines on stderr, in both output modes.
   if (r.rotation_corrections > 0)

@@ -10,6 +10,7 @@
 #include "core/io/robot_model_file.h"
 #include "core/ops/motion.h"
 #include "core/ops/move.h"
+#include "core/ops/status.h"
 #include "core/sim/virtual_cell.h"
 
 namespace stria::cli {
@@ -68,6 +69,7 @@ int runMove(Args& args) {
   motion.arrival_mm = args.number("--arrival-mm", motion.arrival_mm);
   motion.arrival_deg = args.number("--arrival-deg", motion.arrival_deg);
   const bool json = args.flag("--json");
+  const bool allow_stale = args.flag("--allow-stale");
   args.finish();
   if (real_robot && !dry_run && !yes)
     throw UsageError("move: moving a real robot needs --yes (or plan only with --dry-run)");
@@ -76,6 +78,23 @@ int runMove(Args& args) {
     motion.check();
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("move: ") + e.what());
+  }
+  // A stale section (computed from one that changed since) is refused before anything connects,
+  // unless --allow-stale; a missing or unreadable file is reported by the planning below.
+  std::vector<ops::SectionStatus> stale;
+  if (std::filesystem::exists(o.calib)) {
+    std::optional<RigCalibration> calib;
+    try {
+      calib = readCalibration(o.calib);
+    } catch (const std::exception&) {
+    }
+    if (calib) {
+      ops::refuseStaleForMove(*calib, o.calib, allow_stale);
+      stale = ops::staleSections(*calib, {"camera", "galvo", "laser", "handeye", "tool"});
+      for (const auto& s : stale)
+        std::fprintf(stderr, "move: WARNING the %s section is stale (--allow-stale): %s\n",
+                     s.name.c_str(), s.reason.c_str());
+    }
   }
   // The virtual rig's arm (or the model asked for) plans a dry run without --robot and drives
   // --robot virtual; a real robot is planned with its controller's kinematics only.
@@ -148,6 +167,11 @@ int runMove(Args& args) {
     j["orientation"] = o.orientation.toString();
     j["executed"] = moved.has_value();
     j["kinematics_source"] = robot ? robot->kinematicsSource() : "virtual:" + rig.robot.model_name;
+    if (!stale.empty()) {
+      j["stale_sections"] = nlohmann::json::array();
+      for (const auto& s : stale)
+        j["stale_sections"].push_back({{"name", s.name}, {"reason", s.reason}});
+    }
     if (moved) {
       j["reported_T_base_flange"] = rowMajorJson(moved->final_status.T_base_flange);
       j["arrival_error_mm"] = moved->arrival_error_mm;

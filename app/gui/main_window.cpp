@@ -22,6 +22,7 @@
 #include <limits>
 
 #include "app/gui/calibration_status.h"
+#include "app/gui/chain_panel.h"
 #include "app/gui/device_settings_dialog.h"
 #include "app/gui/devices_panel.h"
 #include "app/gui/live_feed.h"
@@ -152,6 +153,10 @@ void MainWindow::buildDocks() {
     addDockWidget(area, d);
     return d;
   };
+  // The home: the calibration chain, above the devices and the robot.
+  chain_panel_ = new ChainPanel(workbench_, this);
+  dock(tr("Calibration chain"), "ChainDock", chain_panel_, Qt::LeftDockWidgetArea);
+  connect(chain_panel_, &ChainPanel::stepRequested, this, &MainWindow::openChainStep);
   devices_panel_ = new DevicesPanel(workbench_, this);
   dock(tr("Devices"), "DevicesDock", devices_panel_, Qt::LeftDockWidgetArea);
   connect(devices_panel_, &DevicesPanel::settingsRequested, this, &MainWindow::openDeviceSettings);
@@ -219,6 +224,8 @@ void MainWindow::buildDocks() {
                 coloring_->findData(static_cast<int>(widgets::CloudColoring::FitError)));
             scene_view_->render();
           });
+  connect(target_panel_, &TargetPanel::targetLocated, chain_panel_,
+          [this](const Pose&, const Pose&, bool) { chain_panel_->noteTargetLocated(); });
   connect(target_panel_, &TargetPanel::targetLocated, this,
           [this](const Pose& T_cloud_target, const Pose&, bool) {
             // The cloud is shown in the display frame when that is its own frame, or mapped.

@@ -22,6 +22,7 @@ class SceneView;
 
 namespace stria::gui {
 
+class ChainPanel;
 class DevicesPanel;
 class LiveFeed;
 class LogView;
@@ -40,6 +41,7 @@ class MainWindow : public QMainWindow {
   widgets::SceneView* sceneView() const { return scene_view_; }
   QTabWidget* tabs() const { return tabs_; }
   TargetPanel* targetPanel() const { return target_panel_; }
+  ChainPanel* chainPanel() const { return chain_panel_; }
   ScanDialog* scanDialog() const;
   QAction* action(const QString& name) const;  // menu actions by objectName, for tests and tour
   LiveFeed* liveFeed() const { return feed_; }
@@ -51,6 +53,8 @@ class MainWindow : public QMainWindow {
   void openGalvoWizard();
   void openHandEyeWizard();
   void openScanDialog();
+  // A chain panel step: its wizard, the scan dialog, a locate, or the robot panel for a move.
+  void openChainStep(const QString& step);
   void openDeviceSettings();  // refused while a wizard or a scan uses the devices
   void showLiveView();
   void show3dView();
@@ -91,6 +95,7 @@ class MainWindow : public QMainWindow {
   widgets::SceneView* scene_view_ = nullptr;
   QComboBox* coloring_ = nullptr;
   QComboBox* pick_mode_ = nullptr;
+  ChainPanel* chain_panel_ = nullptr;
   DevicesPanel* devices_panel_ = nullptr;
   TargetPanel* target_panel_ = nullptr;
   RobotPanel* robot_panel_ = nullptr;

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "app/gui/chain_panel.h"
 #include "app/gui/confirm.h"
 #include "app/gui/jog_controls.h"
 #include "core/geometry/rotation.h"
@@ -438,12 +439,24 @@ bool RobotPanel::moveToTarget(const Pose& T_base_target) {
   if (!planned) return false;
   const ops::MovePlan& plan = *planned;
   const auto c = static_cast<RotationConvention>(convention_->currentData().toInt());
+  // A stale section (computed from one that changed since, as `stria move` refuses without
+  // --allow-stale) is named first, so the confirmation is the operator's override.
+  QString stale;
+  if (const auto& calib = workbench_.calibration()) {
+    const auto all = ops::sectionStatuses(*calib);
+    for (const auto& s :
+         ops::staleSections(*calib, {"camera", "galvo", "laser", "handeye", "tool"}))
+      stale += ChainPanel::sectionReason(s, all) + "\n";
+  }
+  if (!stale.isEmpty())
+    stale = tr("The calibration is stale:\n%1Move with it anyway?\n\n").arg(stale);
   const QString text =
-      tr("Move the robot to the target at reduced speed?\n\n"
-         "Flange: %1\nJoints (deg): %2\nSpeed: at most %3 mm/s, %4 deg/s\n\n"
-         "Keep clear of the robot. STOP or Esc stops it.")
-          .arg(QString::fromStdString(formatPose(plan.T_base_flange, c)), jointsText(plan.joints),
-               number(jog_->linearSpeedMmS(), 0), number(jog_->jointSpeedDegS(), 0));
+      stale + tr("Move the robot to the target at reduced speed?\n\n"
+                 "Flange: %1\nJoints (deg): %2\nSpeed: at most %3 mm/s, %4 deg/s\n\n"
+                 "Keep clear of the robot. STOP or Esc stops it.")
+                  .arg(QString::fromStdString(formatPose(plan.T_base_flange, c)),
+                       jointsText(plan.joints), number(jog_->linearSpeedMmS(), 0),
+                       number(jog_->jointSpeedDegS(), 0));
   const bool yes = confirm_ ? confirm_(text) : confirm(this, tr("Move the robot"), text);
   if (!yes) {
     report(tr("Move cancelled: nothing moved"));

@@ -4,12 +4,14 @@
 #include <QApplication>
 #include <QDateTime>
 #include <QDir>
+#include <QDockWidget>
 #include <QImage>
 #include <QTabWidget>
 #include <QTimer>
 #include <QWidget>
 #include <cstdio>
 
+#include "app/gui/chain_panel.h"
 #include "app/gui/confirm.h"
 #include "app/gui/main_window.h"
 #include "app/gui/scan_dialog.h"
@@ -17,6 +19,8 @@
 #include "app/gui/task.h"
 #include "app/gui/workbench.h"
 #include "core/devices/robot.h"
+#include "core/io/session.h"
+#include "core/ops/calibrate_camera.h"
 #include "widgets/scene_view.h"
 
 namespace stria::gui {
@@ -101,6 +105,15 @@ void Tour::buildSteps() {
       return QDateTime::currentMSecsSinceEpoch() - *t0 > ms;
     };
   };
+  // The calibration chain panel (the workbench's home) alone, for its text.
+  auto chain = [this]() -> QWidget* {
+    auto* dock = window_.findChild<QDockWidget*>("ChainDock");
+    if (dock) dock->raise();
+    return dock;
+  };
+  auto always = [] { return true; };
+  // 0. The workbench as it opens: nothing calibrated, the camera is the next step.
+  steps_.push_back({"00-chain-start", [chain] { chain(); }, always, {}});
   // 1. The live view with the board presented to the camera.
   steps_.push_back({"01-live-view",
                     [this] {
@@ -110,6 +123,13 @@ void Tour::buildSteps() {
                     [robot_still, w = wait_ms(1500)]() mutable { return robot_still() && w(); },
                     {}});
   addWizardSteps(steps_);
+  // The chain during the calibration (the camera saved, the laser planes next) and after it.
+  for (auto it = steps_.begin(); it != steps_.end(); ++it)
+    if (it->name == "08-galvo-setup") {
+      steps_.insert(it, {"07-chain-camera-done", [] {}, always, chain});
+      break;
+    }
+  steps_.push_back({"19-chain-calibrated", [chain] { chain(); }, always, chain});
   // Scan the rig's objects with the robot parked out of view.
   steps_.push_back({"20-scan",
                     [this] {
@@ -136,6 +156,33 @@ void Tour::buildSteps() {
                       return t && !t->running();
                     },
                     {}});
+  steps_.push_back({"23-chain-located", [chain] { chain(); }, always, chain});
+  // The camera calibrated again (from the session's camera views, as `stria calibrate camera
+  // --out` does): the laser planes and the hand-eye + tool were computed with the old camera
+  // section and turn stale.
+  steps_.push_back({"24-chain-stale-after-camera-recalibration",
+                    [this, chain] {
+                      ops::CalibrateCameraOptions o;
+                      const auto session = workbench_.sessionDir();
+                      try {
+                        o.board = sessionBoard(session);
+                        for (const auto& v : listCaptureViews(session / "camera"))
+                          o.images.push_back(v.image);
+                        o.out = workbench_.calibrationFile();
+                        ops::calibrateCameraFromImages(o);
+                      } catch (const std::exception& e) {
+                        std::fprintf(stderr, "stria gui --tour: camera recalibration: %s\n",
+                                     e.what());
+                        failed_ = true;
+                      }
+                      workbench_.reloadCalibration();
+                      chain();
+                    },
+                    [this] {
+                      const auto* he = window_.chainPanel()->status().step("handeye_tool");
+                      return he && he->state == ops::StepState::Stale;
+                    },
+                    chain, 30000});
 }
 
 }  // namespace stria::gui

@@ -27,7 +27,10 @@ Pose fromRowMajor(const std::array<double, 16>& m) {
   if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6 || R.determinant() < 0)
     throw std::invalid_argument("4x4 transform: rotation block is not a proper rotation");
   Pose T = Pose::Identity();
-  T.linear() = orthonormalize(R);
+  // A rotation stored at full precision reads back exactly as it was (so a section's content
+  // hash survives a write and a read, core/io/provenance.h); anything less exact is projected.
+  const bool exact = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-12;
+  T.linear() = exact ? R : orthonormalize(R);
   T.translation() = M.topRightCorner<3, 1>();
   return T;
 }

@@ -55,7 +55,7 @@ void writeProvenance(cv::FileStorage& fs, const Provenance& p) {
   fs.startWriteStruct("provenance", cv::FileNode::MAP);
   fs.startWriteStruct("inputs", cv::FileNode::SEQ);
   for (const auto& in : p.inputs) {
-    fs.startWriteStruct("", cv::FileNode::MAP | cv::FileNode::FLOW);
+    fs.startWriteStruct("", cv::FileNode::MAP);
     writeYamlString(fs, "section", in.section);
     writeYamlString(fs, "hash", in.hash);
     fs.endWriteStruct();
@@ -64,7 +64,7 @@ void writeProvenance(cv::FileStorage& fs, const Provenance& p) {
   writeYamlString(fs, "session", p.session);
   fs.startWriteStruct("captures", cv::FileNode::SEQ);
   for (const auto& c : p.captures) {
-    fs.startWriteStruct("", cv::FileNode::MAP | cv::FileNode::FLOW);
+    fs.startWriteStruct("", cv::FileNode::MAP);
     writeYamlString(fs, "file", c.file);
     writeYamlString(fs, "hash", c.hash);
     fs.endWriteStruct();

@@ -16,6 +16,7 @@
 #include "app/gui/workbench.h"
 #include "core/camera/detect.h"
 #include "core/io/calibration_file.h"
+#include "core/ops/provenance.h"
 #include "widgets/live_view.h"
 #include "widgets/plot_widget.h"
 
@@ -48,6 +49,10 @@ CameraSection cameraSection(const ops::CalibrateCameraResult& r, const BoardSpec
   s.board = board.toString();
   s.flags = ops::flagsText(c.flags);
   s.solved_at = utcNowIso8601();
+  ops::CalibrateCameraOptions o;  // what the provenance records: the board and the flags
+  o.board = board;
+  o.flags = c.flags;
+  s.provenance = ops::cameraProvenance(o, r.used_files);
   return s;
 }
 

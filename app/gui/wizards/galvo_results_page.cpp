@@ -14,6 +14,7 @@
 #include "app/gui/workbench.h"
 #include "core/io/calibration_file.h"
 #include "core/io/session.h"
+#include "core/ops/provenance.h"
 #include "widgets/plot_widget.h"
 #include "widgets/scene_view.h"
 
@@ -259,7 +260,9 @@ bool GalvoResultsPage::save() {
     const RigCalibration base = fs::exists(out)
                                     ? readCalibration(out)
                                     : workbench_.calibration().value_or(RigCalibration{});
-    writeCalibration(out, ops::withGalvoResult(base, *state_.camera, *state_.result));
+    ops::CalibrateGalvoResult result = *state_.result;  // with the captures it was solved from
+    ops::recordSessionCaptures(result.section.provenance, workbench_.sessionDir(), "galvo");
+    writeCalibration(out, ops::withGalvoResult(base, *state_.camera, result));
   } catch (const std::exception& e) {
     return fail(QString::fromStdString(e.what()));
   }

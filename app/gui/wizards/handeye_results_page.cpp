@@ -9,6 +9,7 @@
 
 #include "app/gui/workbench.h"
 #include "core/io/calibration_file.h"
+#include "core/ops/provenance.h"
 #include "core/robot/positioning.h"
 #include "widgets/plot_widget.h"
 
@@ -186,7 +187,15 @@ void HandEyeResultsPage::save() {
     const RigCalibration base = std::filesystem::exists(file)
                                     ? readCalibration(file)
                                     : workbench_.calibration().value_or(RigCalibration{});
-    writeCalibration(file, ops::withHandEyeResult(base, *state_.result));
+    RigCalibration out = ops::withHandEyeResult(base, *state_.result);
+    // The board poses were measured with the workbench's camera section (the setup page's).
+    const auto& held = workbench_.calibration();
+    const CameraSection* camera = held && held->camera ? &*held->camera
+                                  : base.camera        ? &*base.camera
+                                                       : nullptr;
+    ops::stampHandEyeProvenance(out, camera, state_.session, {}, {},
+                                state_.result->tool_section.has_value());
+    writeCalibration(file, out);
   } catch (const std::exception& e) {
     status_->setStyleSheet("color: #b00020;");
     status_->setText(tr("Saving to '%1' failed: %2").arg(name, QString::fromStdString(e.what())));
