@@ -894,12 +894,12 @@ Allow robot motion for this wizard?</source>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+92"/>
+        <location line="+95"/>
         <source>Locate</source>
         <translation>定位</translation>
     </message>
     <message>
-        <location line="-91"/>
+        <location line="-94"/>
         <source>Move</source>
         <translation>移动</translation>
     </message>
@@ -974,7 +974,7 @@ Allow robot motion for this wizard?</source>
         <translation>%1：其计算所依据的%2已过期</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+45"/>
         <source>Scan...</source>
         <translation>扫描...</translation>
     </message>
@@ -1014,9 +1014,19 @@ Allow robot motion for this wizard?</source>
         <translation>无法读取标定文件：%1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+4"/>
+        <source>The calibration it was triangulated with is stale</source>
+        <translation>三角测量所用的标定已过期</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>The newest cloud is older than the calibration it needs</source>
         <translation>最新点云早于其所依赖的标定</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The scan it was located in is stale</source>
+        <translation>定位所用的扫描已过期</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -1044,7 +1054,7 @@ Allow robot motion for this wizard?</source>
         <translation>移动不会被记录；请在机器人面板中移动到目标</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>First step</source>
         <translation>第一步</translation>
     </message>

@@ -1,7 +1,7 @@
 #include "app/gui/chain_panel.h"
 
 #include <QFrame>
-#include <QGridLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QVBoxLayout>
@@ -114,10 +114,13 @@ ChainPanel::ChainPanel(Workbench& workbench, QWidget* parent)
     row.frame = new QFrame(this);
     row.frame->setObjectName(QString("chainStep_%1").arg(name));
     row.frame->setFrameShape(QFrame::StyledPanel);
-    auto* grid = new QGridLayout(row.frame);
-    grid->setContentsMargins(6, 4, 6, 4);
-    grid->setHorizontalSpacing(8);
-    grid->setVerticalSpacing(1);
+    // Title, state and button on one line; the wrapped detail and dependencies below, full width
+    // (a vertical box gives wrapped labels the height their text needs).
+    auto* box = new QVBoxLayout(row.frame);
+    box->setContentsMargins(6, 4, 6, 4);
+    box->setSpacing(1);
+    auto* top = new QHBoxLayout;
+    top->setSpacing(8);
     row.title = new QLabel(row.frame);
     QFont bold = row.title->font();
     bold.setBold(true);
@@ -142,12 +145,12 @@ ChainPanel::ChainPanel(Workbench& workbench, QWidget* parent)
       row.button = new QPushButton(tr("Calibrate..."), row.frame);
     row.button->setObjectName(QString("chainButton_%1").arg(name));
     connect(row.button, &QPushButton::clicked, this, [this, step] { emit stepRequested(step); });
-    grid->addWidget(row.title, 0, 0);
-    grid->addWidget(row.state, 0, 1);
-    grid->addWidget(row.button, 0, 2, 2, 1, Qt::AlignRight | Qt::AlignVCenter);
-    grid->addWidget(row.detail, 1, 0, 1, 2);
-    grid->addWidget(row.needs, 2, 0, 1, 3);
-    grid->setColumnStretch(0, 1);
+    top->addWidget(row.title, 1);
+    top->addWidget(row.state);
+    top->addWidget(row.button);
+    box->addLayout(top);
+    box->addWidget(row.detail);
+    box->addWidget(row.needs);
     layout->addWidget(row.frame);
     rows_.push_back(row);
   }
@@ -186,8 +189,13 @@ QString ChainPanel::detailText(const ops::StepStatus& s) const {
   if (s.state == ops::StepState::Failed) {
     reasons << tr("The calibration file cannot be read: %1").arg(QString::fromStdString(s.reason));
   } else if (s.state == ops::StepState::Stale && s.sections.empty()) {
-    reasons << (s.name == "scan" ? tr("The newest cloud is older than the calibration it needs")
-                                 : tr("The target is older than the newest cloud"));
+    const bool from_stale = s.reason.find("is stale") != std::string::npos;
+    if (s.name == "scan")
+      reasons << (from_stale ? tr("The calibration it was triangulated with is stale")
+                             : tr("The newest cloud is older than the calibration it needs"));
+    else
+      reasons << (from_stale ? tr("The scan it was located in is stale")
+                             : tr("The target is older than the newest cloud"));
   } else {
     std::vector<ops::SectionStatus> all =
         ops::sectionStatuses(workbench_.calibration().value_or(RigCalibration{}));
@@ -221,6 +229,7 @@ void ChainPanel::refresh() {
     row.state->setText(
         QString("<b style='color:%1'>%2</b>").arg(stateColour(s->state), stateText(s->state)));
     row.detail->setText(detailText(*s));
+    row.detail->setVisible(!row.detail->text().isEmpty());
     QStringList needs;
     for (const auto& in : s->inputs) needs << stepTitle(QString::fromStdString(in));
     row.needs->setText(needs.isEmpty() ? tr("First step") : tr("Needs: %1").arg(needs.join(", ")));

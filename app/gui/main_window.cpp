@@ -153,7 +153,7 @@ void MainWindow::buildDocks() {
     addDockWidget(area, d);
     return d;
   };
-  // The home: the calibration chain, above the devices and the robot.
+  // The home: the calibration chain, in front of the devices and the robot.
   chain_panel_ = new ChainPanel(workbench_, this);
   dock(tr("Calibration chain"), "ChainDock", chain_panel_, Qt::LeftDockWidgetArea);
   connect(chain_panel_, &ChainPanel::stepRequested, this, &MainWindow::openChainStep);
@@ -173,7 +173,8 @@ void MainWindow::buildDocks() {
   log_view_ = new LogView(workbench_, this);
   dock(tr("Log"), "LogDock", log_view_, Qt::BottomDockWidgetArea);
   tabifyDockWidget(findChild<QDockWidget*>("DevicesDock"), findChild<QDockWidget*>("RobotDock"));
-  findChild<QDockWidget*>("DevicesDock")->raise();
+  tabifyDockWidget(findChild<QDockWidget*>("DevicesDock"), findChild<QDockWidget*>("ChainDock"));
+  findChild<QDockWidget*>("ChainDock")->raise();
   findChild<QDockWidget*>("TargetDock")->raise();
 
   connect(robot_panel_, &RobotPanel::previewRequested, this,

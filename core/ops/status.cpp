@@ -127,71 +127,71 @@ void addSessionSteps(ChainStatus& chain, const std::filesystem::path& session,
   move.name = "move";
   move.inputs = {"handeye_tool", "locate"};
   move.note = "a move is not recorded; run it when its inputs are done";
-  if (session.empty()) {
-    scan.note = locate.note = "no session folder given";
-  } else {
-    const Newest cloud = newestFile({session / "clouds"}, [](const std::filesystem::path& p) {
+  // The newest cloud and target: files in the session, or what the workbench holds when newer.
+  Newest cloud, target;
+  bool has_sweep = false;
+  if (!session.empty()) {
+    cloud = newestFile({session / "clouds"}, [](const std::filesystem::path& p) {
       const auto ext = p.extension();
       return ext == ".ply" || ext == ".pcd" || ext == ".xyz";
     });
-    if (cloud.count > 0) {
-      scan.state = StepState::Done;
-      scan.computed_at = cloud.at;
-      scan.detail = cloud.file.filename().string();
-      if (camera->state == StepState::Stale || laser->state == StepState::Stale) {
-        scan.state = StepState::Stale;
-        scan.reason = "the calibration it was triangulated with is stale";
-      } else if (!calibrated_at.empty() && cloud.at < calibrated_at) {
-        scan.state = StepState::Stale;
-        scan.reason = "the newest cloud (" + scan.detail + ", " + cloud.at +
-                      ") is older than the camera / laser-plane calibration (" + calibrated_at +
-                      ")";
-      }
-    } else {
-      std::error_code ec;
-      const bool has_sweep = std::filesystem::is_directory(session / "scan", ec) &&
-                             !std::filesystem::is_empty(session / "scan", ec);
-      scan.note = has_sweep ? "a sweep is captured in scan/ but no cloud is in clouds/"
-                            : "no cloud in the session's clouds/ folder";
-    }
-    const Newest target =
-        newestFile({session, session / "targets"}, [](const std::filesystem::path& p) {
-          const std::string name = p.filename().string();
-          return (name.rfind("target", 0) == 0 && p.extension() == ".yaml") ||
-                 name == "targets.json";
-        });
-    if (target.count > 0) {
-      locate.state = StepState::Done;
-      locate.computed_at = target.at;
-      locate.detail = target.file.filename().string();
-      if (scan.state == StepState::Stale) {
-        locate.state = StepState::Stale;
-        locate.reason = "the scan it was located in is stale";
-      } else if (scan.state == StepState::Done && target.at < scan.computed_at) {
-        locate.state = StepState::Stale;
-        locate.reason = "the target (" + locate.detail + ", " + target.at +
-                        ") is older than the newest cloud (" + scan.computed_at + ")";
-      }
-    } else {
-      locate.note = "no target*.yaml or targets.json in the session";
-    }
+    target = newestFile({session, session / "targets"}, [](const std::filesystem::path& p) {
+      const std::string name = p.filename().string();
+      return (name.rfind("target", 0) == 0 && p.extension() == ".yaml") || name == "targets.json";
+    });
+    std::error_code ec;
+    has_sweep = std::filesystem::is_directory(session / "scan", ec) &&
+                !std::filesystem::is_empty(session / "scan", ec);
   }
-  // What the workbench holds counts when the session shows nothing newer.
-  if (!held.cloud_at.empty() &&
-      (scan.state == StepState::NotDone || held.cloud_at > scan.computed_at)) {
-    scan.state = StepState::Done;
-    scan.reason.clear();
-    scan.computed_at = held.cloud_at;
-    scan.detail.clear();
+  std::string cloud_name = cloud.count > 0 ? cloud.file.filename().string() : "";
+  std::string target_name = target.count > 0 ? target.file.filename().string() : "";
+  if (!held.cloud_at.empty() && (cloud.count == 0 || held.cloud_at > cloud.at)) {
+    cloud.at = held.cloud_at;
+    cloud.count = 1;
+    cloud_name.clear();
     scan.note = "the cloud in the workbench";
   }
-  if (!held.target_at.empty() &&
-      (locate.state == StepState::NotDone || held.target_at > locate.computed_at)) {
-    locate.state = StepState::Done;
-    locate.reason.clear();
-    locate.computed_at = held.target_at;
-    locate.detail.clear();
+  if (!held.target_at.empty() && (target.count == 0 || held.target_at > target.at)) {
+    target.at = held.target_at;
+    target.count = 1;
+    target_name.clear();
     locate.note = "the target located in the workbench (not saved)";
+  }
+
+  if (cloud.count > 0) {
+    scan.state = StepState::Done;
+    scan.computed_at = cloud.at;
+    scan.detail = cloud_name;
+    if (camera->state == StepState::Stale || laser->state == StepState::Stale) {
+      scan.state = StepState::Stale;
+      scan.reason = "the calibration it was triangulated with is stale";
+    } else if (!calibrated_at.empty() && cloud.at < calibrated_at) {
+      scan.state = StepState::Stale;
+      scan.reason = "the newest cloud (" + (cloud_name.empty() ? "in the workbench" : cloud_name) +
+                    ", " + cloud.at + ") is older than the camera / laser-plane calibration (" +
+                    calibrated_at + ")";
+    }
+  } else {
+    scan.note = session.empty() ? "no session folder given"
+                : has_sweep     ? "a sweep is captured in scan/ but no cloud is in clouds/"
+                                : "no cloud in the session's clouds/ folder";
+  }
+  if (target.count > 0) {
+    locate.state = StepState::Done;
+    locate.computed_at = target.at;
+    locate.detail = target_name;
+    if (scan.state == StepState::Stale) {
+      locate.state = StepState::Stale;
+      locate.reason = "the scan it was located in is stale";
+    } else if (scan.state == StepState::Done && target.at < scan.computed_at) {
+      locate.state = StepState::Stale;
+      locate.reason = "the target (" + (target_name.empty() ? "in the workbench" : target_name) +
+                      ", " + target.at + ") is older than the newest cloud (" + scan.computed_at +
+                      ")";
+    }
+  } else {
+    locate.note = session.empty() ? "no session folder given"
+                                  : "no target*.yaml or targets.json in the session";
   }
   chain.steps.push_back(std::move(scan));
   chain.steps.push_back(std::move(locate));

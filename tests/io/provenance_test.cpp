@@ -302,6 +302,14 @@ TEST(Stale, SessionStepsFollowTheirFiles) {
   ops::HeldResults held;
   held.target_at = "2099-01-01T00:00:00Z";
   EXPECT_EQ(ops::chainStatus(rig, s, held).step("locate")->state, ops::StepState::Done);
+  // A cloud the workbench holds is judged like a file: older than the calibration, it is stale.
+  ops::HeldResults old_cloud;
+  old_cloud.cloud_at = "2026-12-21T09:00:00Z";
+  chain = ops::chainStatus(rig, tmp / "empty", old_cloud);
+  EXPECT_EQ(chain.step("scan")->state, ops::StepState::Stale);
+  old_cloud.cloud_at = "2026-12-21T11:00:00Z";
+  EXPECT_EQ(ops::chainStatus(rig, tmp / "empty", old_cloud).step("scan")->state,
+            ops::StepState::Done);
 }
 
 TEST(Stale, UnreadableCalibrationFailsTheCalibrationSteps) {
