@@ -28,6 +28,7 @@ int runScan(Args& args);
 int runBenchScan(Args& args);
 int runBenchDetect(Args& args);
 int runBenchRender(Args& args);
+int runBenchHandEye(Args& args);
 int runExportCamera(Args& args);
 int runImportCamera(Args& args);
 int runCalibrateHandEye(Args& args);

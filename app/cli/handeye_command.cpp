@@ -32,6 +32,16 @@ int runCalibrateHandEye(Args& args) {
   o.out = args.required("--out");
   o.robust = args.flag("--robust");
   o.cross_validate = args.flag("--cross-validate");
+  if (auto v = args.value("--tool-board-sigma")) {
+    const auto comma = v->find(',');
+    try {
+      if (comma == std::string::npos) throw std::invalid_argument("");
+      o.tool_board_sigma_mm = std::stod(v->substr(0, comma));
+      o.tool_board_sigma_deg = std::stod(v->substr(comma + 1));
+    } catch (const std::exception&) {
+      throw UsageError("calibrate handeye: --tool-board-sigma takes MM,DEG (got '" + *v + "')");
+    }
+  }
   const bool json = args.flag("--json");
   args.finish();
   checkUsage(o);
@@ -70,6 +80,13 @@ int runCalibrateHandEye(Args& args) {
                 {"Y",
                  {{"trans_mm", vec3Json(r.refined.std_Y.trans_mm)},
                   {"rot_deg", vec3Json(r.refined.std_Y.rot_deg)}}}};
+    // The tool's std and the noise the refinement estimated from the data (issue 17).
+    if (r.tool_covariance)
+      j["std"]["tool"] = {{"trans_mm", vec3Json(r.std_tool.trans_mm)},
+                          {"rot_deg", vec3Json(r.std_tool.rot_deg)}};
+    j["noise"] = {{"image_px", r.refined.sigma_px},
+                  {"robot_rot_deg", r.refined.sigmas_used.rot_B_rad * 180 / M_PI},
+                  {"robot_trans_mm", r.refined.sigmas_used.trans_B_mm}};
     j["inconsistent_pairs"] = r.inconsistent_pairs;
     j["inconsistent_poses"] = r.inconsistent_poses;
     j["residuals"] = nlohmann::json::array();

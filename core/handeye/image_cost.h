@@ -3,6 +3,7 @@
 // board corner's reprojection error (pixels) in one view, with the board pose in the camera
 // given by the canonical chain T_cam_board_i = X^-1 * B_i * Y and the camera model fixed.
 #include "core/camera/camera_model.h"
+#include "core/handeye/pair_costs.h"
 #include "core/handeye/pose_math.h"
 
 namespace stria::handeye {
@@ -42,6 +43,36 @@ struct ReprojectionCost {
     projectBrown(*cam, p_cam, uv);
     res[0] = uv[0] - pixel.x();
     res[1] = uv[1] - pixel.y();
+    return true;
+  }
+};
+
+// The same with errors in the robot pose too (refine_images.h, robot noise): the true B_i is
+// nuisancePose(B_model, b_model, b_i) (pair_costs.h) and the residual is whitened by the image
+// sigma. Parameters: X delta, Y delta, b_i. Pair it with BPriorCost on b_i.
+struct ReprojectionNoisyRobotCost {
+  const CameraModel* cam = nullptr;
+  Pose X0, Y0;
+  Pose B_model;  // modelFrame(B^_i, b_model)
+  NoiseOn b_model = NoiseOn::Pose;
+  Eigen::Vector3d object_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
+  double w_px = 1;  // 1 / image sigma
+
+  template <typename T>
+  bool operator()(const T* x, const T* y, const T* b, T* res) const {
+    Mat3<T> Rx, Ry, Rb;
+    Vec3<T> tx, ty, tb;
+    perturbedT(X0, x, &Rx, &tx);
+    perturbedT(Y0, y, &Ry, &ty);
+    nuisancePose(B_model, b_model, b, &Rb, &tb);
+    const Vec3<T> p_base = Rb * (Ry * object_mm.cast<T>() + ty) + tb;
+    const Vec3<T> p_cam = Rx.transpose() * (p_base - tx);
+    if (!(p_cam[2] > 0.0)) return false;
+    T uv[2];
+    projectBrown(*cam, p_cam, uv);
+    res[0] = w_px * (uv[0] - pixel.x());
+    res[1] = w_px * (uv[1] - pixel.y());
     return true;
   }
 };

@@ -6,9 +6,21 @@
 // max(3 huber_px, 5 robust sigmas) (robust sigma: 1.4826 x the median absolute residual
 // component) are dropped and the problem is solved again, so a view with corrupted corners is
 // rejected rather than only down-weighted (its view_rms_px still shows how far off it is).
-// Covariance of X and Y from ceres::Covariance at the solution, scaled by the unit-weight
-// variance s^2 = sum of squared residuals / (m - n) over the corners used (m residuals,
-// n = 12 parameters).
+// Robot pose noise (robot_noise, the default): the robot poses B_i are measurements too, with
+// errors in both variables as in the pose-pairs refinement (refine_pairs.h): the true B_i is a
+// nuisance pose per view (isotropic rotation and translation noise on T_base_flange), and three
+// variance components (image sigma px, robot rotation rad, robot translation mm) are estimated
+// from the data by Foerstner's iteration (sigma_g^2 <- sum of the group's squared whitened
+// residuals / its redundancy), re-solving after each update until they change by < 0.1 %. What
+// the robot sigma estimates is everything that makes a view's board pose disagree with the
+// chain X^-1 B_i Y beyond the corner noise: repeatability, the robot's kinematic error at that
+// pose, the camera model's pose error. X and Y and their covariance come from that model, so the
+// covariance contains both sources (Refined::sigmas_used.rot_B_rad / trans_B_mm, sigma_px). The
+// robust loss acts in the first, image-only solve (which also drops the outlying corners); the
+// robot-noise rounds fit the corners kept without it.
+// Without robot noise: the covariance from ceres::Covariance at the solution, scaled by the
+// unit-weight variance s^2 = sum of squared residuals / (m - n) over the corners used (m
+// residuals, n = 12 parameters): image noise only.
 #include <Eigen/Core>
 #include <vector>
 
@@ -28,7 +40,9 @@ struct ImageRefineOptions {
   bool robust = false;
   double huber_px = 1.0;
   int max_iterations = 100;
-  void check() const;  // throws std::invalid_argument naming the bad field
+  bool robot_noise = true;    // estimate the robot pose noise and include it (see above)
+  int max_sigma_rounds = 20;  // variance-component rounds with robot_noise
+  void check() const;         // throws std::invalid_argument naming the bad field
 };
 
 // `observations` has one entry per pair, in the Problem's order (a view may be empty: it then

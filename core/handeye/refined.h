@@ -26,15 +26,17 @@ struct Refined {
   // Covariance of (X rot [rad], X trans [mm], Y rot [rad], Y trans [mm]), 3 each, in the
   // perturbation d above (parent-frame axes).
   Eigen::Matrix<double, 12, 12> covariance = Eigen::Matrix<double, 12, 12>::Zero();
-  NoiseSigmas sigmas_used;  // pair refinement: the weights' sigmas (given or estimated)
-  int iterations = 0;       // solver iterations, all solves together
-  double final_cost = 0;    // Ceres cost (1/2 sum of squared weighted residuals) at the end
-  int sigma_rounds = 0;     // pair refinement: variance-component rounds run (0 when given)
+  // Pair refinement: the weights' sigmas (given or estimated); image refinement with robot noise:
+  // the estimated robot sigmas (rot_B_rad, trans_B_mm; the A ones 0: the images are the A side).
+  NoiseSigmas sigmas_used;
+  int iterations = 0;     // solver iterations, all solves together
+  double final_cost = 0;  // Ceres cost (1/2 sum of squared weighted residuals) at the end
+  int sigma_rounds = 0;   // variance-component rounds run (0 when given / without robot noise)
 
   // Image refinement only (empty / zero for pairs).
   std::vector<double> view_rms_px;  // per pair: corner reprojection RMS; -1 for a view with none
   double rms_px = 0;                // over all corners
-  double sigma_px = 0;              // unit-weight std the covariance was scaled with
+  double sigma_px = 0;              // image noise: estimated component / unit-weight std
   int rejected_corners = 0;         // robust mode: corners left out of the final solve
 };
 

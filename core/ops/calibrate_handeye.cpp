@@ -11,6 +11,7 @@
 #include "core/handeye/mistakes.h"
 #include "core/handeye/motion_check.h"
 #include "core/handeye/opencv_solvers.h"
+#include "core/handeye/pose_covariance.h"
 #include "core/handeye/refine_images.h"
 #include "core/handeye/refine_pairs.h"
 #include "core/io/calibration_file.h"
@@ -44,6 +45,8 @@ void CalibrateHandEyeOptions::check() const {
   if (!pairs_file.empty() && !fs::exists(pairs_file))
     throw std::invalid_argument("calibrate handeye: pairs file '" + pairs_file.string() +
                                 "' does not exist");
+  if (!(tool_board_sigma_mm >= 0) || !(tool_board_sigma_deg >= 0))
+    throw std::invalid_argument("calibrate handeye: --tool-board-sigma must be >= 0");
   if (!tool_board.empty() && !fs::exists(tool_board))
     throw std::invalid_argument("calibrate handeye: --tool-board '" + tool_board.string() +
                                 "' does not exist");
@@ -212,6 +215,11 @@ CalibrateHandEyeResult solveHandEye(const HandEyeData& in, const HandEyeParams& 
                     : handeye::poseResiduals(problem, r.chosen.X, r.chosen.Y);
   const bool eye_to_hand = setup == handeye::Setup::EyeToHand;
   if (r.T_tool_board && eye_to_hand) r.T_flange_tool = r.chosen.Y * r.T_tool_board->inverse();
+  if (r.T_flange_tool && refined) {
+    r.tool_covariance = handeye::composedCovariance(r.chosen.Y, r.T_tool_board->inverse(),
+                                                    r.refined.covariance.bottomRightCorner<6, 6>());
+    r.std_tool = handeye::poseStd(*r.tool_covariance);
+  }
 
   HandEyeSection& h = r.section;
   h.setup = r.setup;
@@ -227,6 +235,10 @@ CalibrateHandEyeResult solveHandEye(const HandEyeData& in, const HandEyeParams& 
     h.std_X_rot_deg = r.refined.std_X.rot_deg;
     h.std_Y_trans_mm = r.refined.std_Y.trans_mm;
     h.std_Y_rot_deg = r.refined.std_Y.rot_deg;
+    h.covariance = r.refined.covariance;
+    h.noise_image_px = r.refined.sigma_px;
+    h.robot_sigma_rot_deg = r.refined.sigmas_used.rot_B_rad * 180 / M_PI;
+    h.robot_sigma_trans_mm = r.refined.sigmas_used.trans_B_mm;
   }
   h.poses_used = r.poses_used;
   h.inconsistent_poses = r.inconsistent_poses;
@@ -235,6 +247,7 @@ CalibrateHandEyeResult solveHandEye(const HandEyeData& in, const HandEyeParams& 
     ToolSection t;
     t.T_flange_tool = *r.T_flange_tool;
     t.T_tool_board = *r.T_tool_board;
+    t.covariance = r.tool_covariance;
     t.source = in.tool_board_source;
     t.solved_at = h.solved_at;
     r.tool_section = t;
@@ -270,6 +283,8 @@ CalibrateHandEyeResult calibrateHandEye(const CalibrateHandEyeOptions& o,
   params.method = handeye::parseMethod(o.method);
   params.robust = o.robust;
   params.cross_validate = o.cross_validate;
+  in.tool_board_sigma_mm = o.tool_board_sigma_mm;
+  in.tool_board_sigma_deg = o.tool_board_sigma_deg;
   CalibrateHandEyeResult r = solveHandEye(in, params, scaledProgress(progress, 0.6, 0.98));
 
   writeCalibration(o.out, withHandEyeResult(std::move(out), r));

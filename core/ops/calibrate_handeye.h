@@ -34,6 +34,9 @@ struct CalibrateHandEyeOptions {
                                      // when it exists
   std::filesystem::path out;         // calibration file to write (may equal calib)
   bool robust = false;               // Huber loss in the refinement
+  // The mount drawing's stated accuracy, 1 sigma per axis (mm, deg; 0: none stated): added to
+  // the tool's covariance (`--tool-board-sigma MM,DEG`).
+  double tool_board_sigma_mm = 0, tool_board_sigma_deg = 0;
   // Leave-one-pose-out: each station predicted from the others (handeye/cross_validation.h);
   // one more refinement per pose. `stria calibrate handeye --cross-validate`.
   bool cross_validate = false;
@@ -65,6 +68,10 @@ struct CalibrateHandEyeResult {
   // the data as given; the calibration itself is still solved from the data as given.
   std::optional<handeye::MistakeFit> likely_mistake;
   std::optional<Pose> T_flange_tool, T_tool_board;
+  // The refined tool's covariance (rotation rad, translation mm, flange-frame axes): Y's, plus
+  // the drawing's stated accuracy when given; and its std. Only with the refinement and a tool.
+  std::optional<Eigen::Matrix<double, 6, 6>> tool_covariance;
+  handeye::PoseStd std_tool;
   std::optional<handeye::CrossValidation> cross_validation;  // with options.cross_validate
   // The calibration file's sections this result makes (what calibrateHandEye writes and the
   // workbench saves); the tool section only with a board-on-tool drawing in eye-to-hand.
@@ -79,12 +86,13 @@ struct CalibrateHandEyeResult {
 // calibrated camera) or the pairs of a pose-pairs file, and what the readers found on the way.
 struct HandEyeData {
   std::vector<handeye::PosePair> pairs;
-  std::vector<handeye::BoardObservation> observations;  // one per pair with images; else empty
-  std::optional<CameraModel> camera;                    // the camera of the observations
-  std::string setup = "eye-to-hand";                    // the data's own (a pairs file's)
-  std::optional<Pose> T_tool_board;                     // the board-on-tool drawing
-  std::string tool_board_source;                        // its file name, for the tool section
-  std::vector<std::string> skipped_views;               // "pose_004: board not found"
+  std::vector<handeye::BoardObservation> observations;       // one per pair with images; else empty
+  std::optional<CameraModel> camera;                         // the camera of the observations
+  std::string setup = "eye-to-hand";                         // the data's own (a pairs file's)
+  std::optional<Pose> T_tool_board;                          // the board-on-tool drawing
+  std::string tool_board_source;                             // its file name, for the tool section
+  double tool_board_sigma_mm = 0, tool_board_sigma_deg = 0;  // its stated accuracy (1 sigma)
+  std::vector<std::string> skipped_views;                    // "pose_004: board not found"
   // What the pose-pairs reader corrected or noticed (CalibrateHandEyeResult has the meaning).
   double rotation_corrections_max = 0;
   std::string rotation_correction_key;

@@ -46,12 +46,15 @@ double modelDifference(const CameraModel& truth, const CameraModel& est) {
 
 // Hand-eye + tool from the session's handeye/ images (the camera as just calibrated), compared
 // with the truth.
-HandEyeAccuracy handEyeStep(const DemoResult& r, const sim::GroundTruth& truth,
+HandEyeAccuracy handEyeStep(const DemoResult& r, const sim::Rig& rig, const sim::GroundTruth& truth,
                             const Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
   CalibrateHandEyeOptions h;
   h.session = r.session_dir;
   h.calib = h.out = r.calibration_file;
+  // The drawing's stated accuracy, as the engineer would give it (the rig's spec, not its truth).
+  h.tool_board_sigma_mm = rig.robot.board_mount_tolerance_mm;
+  h.tool_board_sigma_deg = rig.robot.board_mount_tolerance_deg;
   const CalibrateHandEyeResult hr = calibrateHandEye(h, progress);
   HandEyeAccuracy a;
   a.seconds = seconds(t0);
@@ -59,6 +62,14 @@ HandEyeAccuracy handEyeStep(const DemoResult& r, const sim::GroundTruth& truth,
   a.rms_reproj_px = hr.rms_reproj_px;
   a.std_X = hr.refined.std_X;
   a.std_Y = hr.refined.std_Y;
+  a.std_tool = hr.std_tool;
+  a.covariance = hr.refined.covariance;
+  a.tool_covariance = hr.tool_covariance;
+  a.sigma_px = hr.refined.sigma_px;
+  a.robot_rot_deg = hr.refined.sigmas_used.rot_B_rad * 180 / M_PI;
+  a.robot_trans_mm = hr.refined.sigmas_used.trans_B_mm;
+  a.refined_X_rot_deg = rotationDistance(hr.refined.solution.X, truth.T_base_cam) * 180 / M_PI;
+  a.refined_X_trans_mm = translationDistance(hr.refined.solution.X, truth.T_base_cam);
   a.inconsistent_poses = hr.inconsistent_poses;
   a.poses = hr.poses_used;
   constexpr double kDeg = 180.0 / M_PI;
@@ -71,6 +82,8 @@ HandEyeAccuracy handEyeStep(const DemoResult& r, const sim::GroundTruth& truth,
   if (hr.T_flange_tool) {
     a.tool_trans_mm = translationDistance(*hr.T_flange_tool, truth.T_flange_tool);
     a.tool_rot_deg = rotationDistance(*hr.T_flange_tool, truth.T_flange_tool) * kDeg;
+    a.tool_calibration_trans_mm = translationDistance(
+        *hr.T_flange_tool, Pose(truth.T_flange_board * hr.T_tool_board->inverse()));
   }
   return a;
 }
@@ -128,7 +141,7 @@ DemoResult runDemo(const DemoOptions& o, const Progress& progress) {
   a.max_model_difference_px = modelDifference(a.truth, a.estimated);
   a.views_used = static_cast<int>(cr.used_files.size());
   if (o.handeye_poses > 0)
-    r.handeye = handEyeStep(r, truth, scaledProgress(progress, 0.75 * e0, 0.8 * e0));
+    r.handeye = handEyeStep(r, o.rig, truth, scaledProgress(progress, 0.75 * e0, 0.8 * e0));
   if (o.galvo_poses == 0) return r;
   if (!o.rig.has_galvo) {
     // A fixed line laser: its plane from the laser/ set, and the plates under it.

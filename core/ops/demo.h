@@ -86,7 +86,16 @@ struct HandEyeAccuracy {
   std::string chosen;
   double rms_reproj_px = 0;
   double tool_trans_mm = 0, tool_rot_deg = 0;  // T_flange_tool estimated vs true
-  handeye::PoseStd std_X, std_Y;
+  // T_flange_tool estimated vs what the true board mount and the drawing give (the calibration's
+  // own share; the rest of tool_trans_mm is the drawing's error, which no calibration sees).
+  double tool_calibration_trans_mm = 0;
+  handeye::PoseStd std_X, std_Y, std_tool;
+  // The refinement's X and Y (12x12) and tool (6x6) covariances (refined.h's convention).
+  Eigen::Matrix<double, 12, 12> covariance = Eigen::Matrix<double, 12, 12>::Zero();
+  std::optional<Eigen::Matrix<double, 6, 6>> tool_covariance;
+  double sigma_px = 0, robot_rot_deg = 0, robot_trans_mm = 0;  // the estimated noise
+  // The refinement's X error against the truth (rot deg, trans mm) and Y's.
+  double refined_X_rot_deg = 0, refined_X_trans_mm = 0;
   std::vector<std::string> inconsistent_poses;
   int poses = 0;
   double seconds = 0;

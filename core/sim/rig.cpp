@@ -256,6 +256,13 @@ SimRobot readRobot(const Reader& r) {
   const Pose mount_error =
       r.has("board_mount_error") ? r.pose("board_mount_error") : Pose::Identity();
   s.T_flange_board = s.T_flange_tool * s.T_tool_board * mount_error;
+  if (r.has("board_mount_tolerance")) {
+    const Reader t = r.child("board_mount_tolerance");
+    s.board_mount_tolerance_mm = t.number("xyz_mm");
+    s.board_mount_tolerance_deg = t.number("abc_deg");
+    requireRange(t, "xyz_mm", s.board_mount_tolerance_mm, 0, 100);
+    requireRange(t, "abc_deg", s.board_mount_tolerance_deg, 0, 90);
+  }
   if (r.has("home_joints_deg")) {
     const auto home = r.numbers("home_joints_deg", dof);
     s.home_joints =

@@ -89,10 +89,13 @@ struct SimRobot {
   std::string convention = "kuka-abc";     // how the controller reports orientations
   Pose T_flange_board = Pose::Identity();  // true board mount
   Pose T_tool_board = Pose::Identity();    // board in the tool frame, as on the mount drawing
-  Pose T_flange_tool = Pose::Identity();   // true tool
-  Eigen::VectorXd home_joints;             // radians
-  std::vector<DhError> dh_error;           // truth = nominal + dh_error (empty: exact)
-  SettlingDynamics settling;               // residual motion after each move (virtual cell)
+  // The tolerance the mount drawing states, 1 sigma per axis (mm; deg): what the engineer knows
+  // of the drawing's accuracy (board_mount_error is the truth, drawn from it). 0: none stated.
+  double board_mount_tolerance_mm = 0, board_mount_tolerance_deg = 0;
+  Pose T_flange_tool = Pose::Identity();  // true tool
+  Eigen::VectorXd home_joints;            // radians
+  std::vector<DhError> dh_error;          // truth = nominal + dh_error (empty: exact)
+  SettlingDynamics settling;              // residual motion after each move (virtual cell)
 };
 
 struct Rig {

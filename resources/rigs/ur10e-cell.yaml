@@ -69,3 +69,7 @@ robot:
   T_flange_tool: {xyz_mm: [0.0, 0.0, 200.0], abc_deg: [0.0, 0.0, 0.0]}
   T_tool_board: {xyz_mm: [80.0, -100.0, -150.0], abc_deg: [0.0, 0.0, 0.0]}
   board_mount_error: {xyz_mm: [-0.06, 0.07, -0.05], abc_deg: [-0.04, 0.03, 0.02]}
+  # What the mount drawing states about its own accuracy (1 sigma per axis); the error above is
+  # one draw from it. Stria adds it to the tool's covariance (stria calibrate handeye
+  # --tool-board-sigma).
+  board_mount_tolerance: {xyz_mm: 0.06, abc_deg: 0.03}

@@ -157,5 +157,48 @@ TEST(Covariance, ImageRefinementStdMatchesTheScatter) {
   expectConsistent(nx, ny, "refine-images");
 }
 
+// Robot pose noise as well as image noise (issue 17): the measured flange poses B_i are off by
+// 0.03 mm and 0.003 deg per axis. The refinement estimates both noise components from the data
+// and its covariance covers the actual error; without the robot noise model it is far too small.
+TEST(Covariance, ImageRefinementWithRobotNoiseStdMatchesTheScatter) {
+  std::mt19937 rng(11);
+  const CameraModel cam = test::testCamera();
+  Normalized nx, ny, nx_image_only;
+  double px_sum = 0, rot_sum = 0, trans_sum = 0;
+  constexpr int kTrials = 30;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    const test::Rig rig = test::randomRig(rng, 15);
+    std::vector<BoardObservation> views;
+    std::vector<Pose> A, B;
+    for (size_t i = 0; i < rig.A.size(); ++i) {
+      views.push_back(test::observe(rng, cam, rig.A[i], 0.1));
+      A.push_back(test::boardPoseByPnP(cam, views.back()));
+      B.push_back(test::addNoise(rng, rig.B[i], 0.003 * kDeg, 0.03));
+    }
+    const Problem p = makeProblem(Setup::EyeToHand, test::pairsOf(A, B, Setup::EyeToHand));
+    const Refined r = refineWithImages(p, views, cam, solveLinear(p));
+    nx.add(r.solution.X, rig.X, r.std_X);
+    ny.add(r.solution.Y, rig.Y, r.std_Y);
+    px_sum += r.sigma_px;
+    rot_sum += r.sigmas_used.rot_B_rad / kDeg;
+    trans_sum += r.sigmas_used.trans_B_mm;
+    ImageRefineOptions image_only;
+    image_only.robot_noise = false;
+    const Refined ri = refineWithImages(p, views, cam, solveLinear(p), image_only);
+    nx_image_only.add(ri.solution.X, rig.X, ri.std_X);
+  }
+  std::printf(
+      "[ robot noise   ] estimated noise (mean over %d trials): image %.4f px (0.1), robot "
+      "%.5f deg (0.003) %.4f mm (0.03); image-only model: X error / std RMS rot %.1f trans %.1f\n",
+      kTrials, px_sum / kTrials, rot_sum / kTrials, trans_sum / kTrials, nx_image_only.rotRms(),
+      nx_image_only.transRms());
+  expectConsistent(nx, ny, "robot noise");
+  EXPECT_NEAR(px_sum / kTrials, 0.1, 0.01);
+  EXPECT_NEAR(trans_sum / kTrials, 0.03, 0.006);
+  EXPECT_NEAR(rot_sum / kTrials, 0.003, 0.0012);
+  // The image-only covariance is overconfident by several times here.
+  EXPECT_GT(nx_image_only.transRms(), 2.5);
+}
+
 }  // namespace
 }  // namespace stria::handeye
