@@ -95,8 +95,10 @@ const std::vector<Command>& commands() {
        "                    valid_points, frames_per_second, cloud, plate}, handeye {methods,\n"
        "                    std, tool_error_mm}, multi_position and multi_angle [{case,\n"
        "                    target_position_mm, robot_orientation_deg, theoretical_position_mm,\n"
-       "                    vision_position_mm, error_mm, touch_error_mm}], touch_error_mm (the\n"
-       "                    largest), summary {max_error_mm, mean_error_mm, ...};\n"
+       "                    vision_position_mm, error_mm, touch_error_mm, predicted_error_mm,\n"
+       "                    predicted_error_largest}], touch_error_mm (the largest), summary\n"
+       "                    {max_error_mm, mean_error_mm, ..., prediction_ratio (RMS over the\n"
+       "                    cases of error_mm / predicted_error_mm), predicted_cases};\n"
        "                    with --error-budget: error_budget [{switched_off, max_error_mm,\n"
        "                    mean_error_mm, mean_touch_error_mm, mean_change_mm}]\n",
        runDemo},
@@ -225,8 +227,8 @@ const std::vector<Command>& commands() {
       {"calibrate handeye", "hand-eye (T_base_cam, board on the flange) and tool frame, jointly",
        "usage: stria calibrate handeye (--session DIR --calib CALIB.yaml | --pairs FILE)\n"
        "                 [--setup {handeye_setups}] [--method {handeye_methods}]\n"
-       "                 [--tool-board FILE] [--robust] [--cross-validate] --out CALIB.yaml\n"
-       "                 [--json]\n"
+       "                 [--tool-board FILE] [--tool-board-sigma MM,DEG] [--robust]\n"
+       "                 [--cross-validate] --out CALIB.yaml [--json]\n"
        "\n"
        "Solves X * A_i = B_i * Y (paper Eq. 6) with A_i = T_cam_board_i, B_i = T_base_flange_i.\n"
        "Eye-to-hand (board on the tool, camera fixed): X = T_base_cam, Y = T_flange_board.\n"
@@ -249,12 +251,17 @@ const std::vector<Command>& commands() {
        "  --method M        which result is saved (default refined); all are reported\n"
        "  --tool-board FILE board-on-tool drawing (docs/handeye.md); default\n"
        "                    DIR/handeye/tool_board.yaml when present\n"
+       "  --tool-board-sigma MM,DEG  the drawing's stated accuracy, 1 sigma per axis; added to\n"
+       "                    the tool's covariance (default none: the drawing taken as exact)\n"
        "  --robust          Huber loss in the refinement (a few bad corners or poses)\n"
        "  --cross-validate  leave-one-pose-out: each pose's board pose (and corners) predicted\n"
        "                    from the others' X and Y; names poses the others do not predict\n"
        "  --out FILE        calibration file to write (may equal --calib)\n"
        "  --json            setup, method, X, Y (16 numbers each, row-major, mm), methods {name:\n"
-       "                    {X, Y, rot_deg, trans_mm}}, std {X, Y: {trans_mm, rot_deg}},\n"
+       "                    {X, Y, rot_deg, trans_mm}}, std {X, Y, tool: {trans_mm, rot_deg}}\n"
+       "                    (from the refinement's covariance, which holds the image and the\n"
+       "                    robot pose noise), noise {image_px, robot_rot_deg, robot_trans_mm}\n"
+       "                    (estimated from the data),\n"
        "                    inconsistent_pairs, inconsistent_poses, residuals, T_flange_tool,\n"
        "                    rotation_corrections_max, unit_warning, likely_mistake {name, fix,\n"
        "                    message, residual_before_mm, residual_after_mm, rot_before_deg,\n"
@@ -280,7 +287,11 @@ const std::vector<Command>& commands() {
        "  --radius MM       neighbourhood of the local plane fit (default 5)\n"
        "  --out FILE        target file for `stria move --target`\n"
        "  --json            target, vertex_cam_mm, vertex_base_mm, T_cam_target, T_base_target\n"
-       "                    (16 numbers), planes [{role, normal, d_mm, rms_mm, inliers}]\n",
+       "                    (16 numbers), planes [{role, normal, d_mm, rms_mm, inliers}],\n"
+       "                    predicted_error_mm (the target's expected error in base from the\n"
+       "                    calibration's covariances, 1 sigma, 3D; null without them, with\n"
+       "                    predicted_error_reason), predicted_error_largest (camera,\n"
+       "                    laser_planes, handeye), predicted_error_contributions {source: mm}\n",
        runLocate},
       {"move", "flange pose that puts the tool on a target (and move the robot)",
        "usage: stria move --calib CALIB.yaml (--target FILE | --vertex x,y,z [--frame cam|base])\n"
@@ -320,7 +331,12 @@ const std::vector<Command>& commands() {
        "  --json            T_base_flange (16 numbers), flange_pose {convention, values},\n"
        "                    T_base_tool, target_base_mm, joints_deg, orientation, executed,\n"
        "                    kinematics_source; after a move reported_T_base_flange,\n"
-       "                    arrival_error_mm, arrival_error_deg, settle_s, motion_s\n",
+       "                    arrival_error_mm, arrival_error_deg, settle_s, motion_s;\n"
+       "                    predicted_error_mm (the planned flange position's expected error,\n"
+       "                    1 sigma, 3D: camera, laser_planes, handeye, tool, robot; a --frame\n"
+       "                    base vertex only tool and robot; null with predicted_error_reason\n"
+       "                    when a covariance is missing), predicted_error_largest,\n"
+       "                    predicted_error_contributions\n",
        runMove},
       {"status", "where the calibration chain stands: each step done, stale or still to do",
        "usage: stria status --calib CALIB.yaml [--session DIR] [--json]\n"
@@ -407,6 +423,22 @@ const std::vector<Command>& commands() {
        "threads, frames, rig, frame_cpu_ms and frame_cpu_ms_1_thread (CPU time of one frame, all\n"
        "threads), limit_cpu_ms, load_average (other work on the machine lowers the frames/s).\n",
        runBenchRender},
+      {"bench handeye", "is the hand-eye covariance honest? actual error / predicted sigma",
+       "usage: stria bench handeye [--rig NAME|FILE] [--seeds N] [--first-seed S] [--views V]\n"
+       "                           [--poses P] [--work DIR] [--json]\n"
+       "\n"
+       "For N seeds (default 20) of the virtual rig: simulates V camera views (default 10) and P\n"
+       "hand-eye stations (default 15), calibrates the camera and the hand-eye + tool from the\n"
+       "rendered images, and compares each seed's actual error (against the rig's truth) with\n"
+       "the 1-sigma the refinement's covariance predicts, sqrt(trace) of the 3x3 block. RMS over\n"
+       "the seeds of actual / predicted: ~1 for an honest covariance. The tool is also scored\n"
+       "against what the true mount and the drawing give (the calibration's own share: the\n"
+       "drawing's error is in no data). JSON: rig, seeds [{seed, X_rot_error_deg,\n"
+       "X_rot_sigma_deg, X_trans_error_mm, X_trans_sigma_mm, tool_trans_error_mm,\n"
+       "tool_calibration_trans_error_mm, tool_trans_sigma_mm, sigma_px, robot_rot_deg,\n"
+       "robot_trans_mm}], ratio_X_rot, ratio_X_trans, ratio_tool_trans, ratio_tool_calibration,\n"
+       "views, poses, seconds. About 10-20 s a seed on 2 cores.\n",
+       runBenchHandEye},
       {"camera list", "list the cameras Aravis (GigE Vision, USB3 Vision) and V4L2 see",
        "usage: stria camera list [--json]\n"
        "\n"

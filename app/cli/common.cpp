@@ -74,4 +74,24 @@ nlohmann::json vec3Json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}
 
 void printJson(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }
 
+void predictedErrorJson(const ops::PredictedError& e, nlohmann::json& j) {
+  j["predicted_error_mm"] = e.mm ? nlohmann::json(*e.mm) : nlohmann::json(nullptr);
+  j["predicted_error_largest"] = e.mm ? nlohmann::json(e.largest) : nlohmann::json(nullptr);
+  nlohmann::json parts = nlohmann::json::object();
+  for (const auto& c : e.contributions) parts[c.source] = c.mm;
+  j["predicted_error_contributions"] = parts;
+  if (!e.mm) j["predicted_error_reason"] = e.reason;
+}
+
+void printPredictedError(const ops::PredictedError& e, const char* what) {
+  if (!e.mm) {
+    std::printf("  predicted error at the %s: unknown (%s)\n", what, e.reason.c_str());
+    return;
+  }
+  std::printf("  predicted error at the %s: %.3f mm (1 sigma, 3D); largest: %s", what, *e.mm,
+              e.largest.c_str());
+  for (const auto& c : e.contributions) std::printf(", %s %.3f", c.source.c_str(), c.mm);
+  std::printf("\n");
+}
+
 }  // namespace stria::cli

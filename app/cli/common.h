@@ -7,6 +7,7 @@
 #include "core/camera/camera_model.h"
 #include "core/geometry/progress.h"
 #include "core/geometry/transform.h"
+#include "core/ops/predicted_error.h"
 #include "core/sim/rig.h"
 
 namespace stria::cli {
@@ -35,6 +36,12 @@ std::vector<double> urPoseValues(const Pose& T);
 // 16 numbers, row-major.
 nlohmann::json rowMajorJson(const Pose& T);
 nlohmann::json vec3Json(const Eigen::Vector3d& v);
+
+// predicted_error_mm (1 sigma, 3D; null without a covariance), predicted_error_largest,
+// predicted_error_contributions {source: mm}, and predicted_error_reason when it is null.
+void predictedErrorJson(const ops::PredictedError& e, nlohmann::json& j);
+// One line "  predicted error at the <what>: ..." (or why there is none).
+void printPredictedError(const ops::PredictedError& e, const char* what);
 
 // Prints `j` on stdout, pretty, followed by a newline.
 void printJson(const nlohmann::json& j);

@@ -71,6 +71,12 @@ nlohmann::json casesJson(const std::vector<ops::PositioningCase>& cases) {
                  {"vision_position_mm", vec3Json(c.vision_flange)},
                  {"error_mm", c.error_mm},
                  {"touch_error_mm", c.touch_error_mm}});
+    // The calibration's prediction for the case (null with the reason without a covariance).
+    a.back()["predicted_error_mm"] =
+        c.predicted_error_mm ? nlohmann::json(*c.predicted_error_mm) : nlohmann::json(nullptr);
+    a.back()["predicted_error_largest"] = c.predicted_error_largest;
+    if (!c.predicted_error_reason.empty())
+      a.back()["predicted_error_reason"] = c.predicted_error_reason;
   }
   return a;
 }
@@ -88,6 +94,9 @@ void printPositioning(const ops::PositioningReport& r) {
       "\n  %d cases: error max %.3f mm, mean %.3f mm (paper: 4.27 and 2.8 mm); "
       "touch test max %.3f mm, mean %.3f mm\n",
       s.cases, s.max_error_mm, s.mean_error_mm, s.max_touch_error_mm, s.mean_touch_error_mm);
+  if (s.predicted > 0)
+    std::printf("  actual / predicted error (RMS over %d cases): %.2f\n", s.predicted,
+                s.prediction_ratio);
   std::printf(
       "  error = |vision-guided - theoretical flange position|; theoretical = the\n"
       "  controller's report where the true tool touches the true vertex (taught by hand);\n"
@@ -98,13 +107,17 @@ void addPositioningJson(const ops::PositioningReport& r, nlohmann::json& j) {
   j["multi_position"] = casesJson(r.multi_position);
   j["multi_angle"] = casesJson(r.multi_angle);
   j["touch_error_mm"] = r.summary.max_touch_error_mm;
-  j["summary"] = {{"cases", r.summary.cases},
-                  {"failed", r.summary.failed},
-                  {"max_error_mm", r.summary.max_error_mm},
-                  {"mean_error_mm", r.summary.mean_error_mm},
-                  {"max_touch_error_mm", r.summary.max_touch_error_mm},
-                  {"mean_touch_error_mm", r.summary.mean_touch_error_mm},
-                  {"orientation_convention", r.convention}};
+  j["summary"] = {
+      {"cases", r.summary.cases},
+      {"failed", r.summary.failed},
+      {"max_error_mm", r.summary.max_error_mm},
+      {"mean_error_mm", r.summary.mean_error_mm},
+      {"max_touch_error_mm", r.summary.max_touch_error_mm},
+      {"mean_touch_error_mm", r.summary.mean_touch_error_mm},
+      {"orientation_convention", r.convention},
+      {"prediction_ratio", r.summary.predicted > 0 ? nlohmann::json(r.summary.prediction_ratio)
+                                                   : nlohmann::json(nullptr)},
+      {"predicted_cases", r.summary.predicted}};
 }
 
 nlohmann::json handEyeAccuracyJson(const ops::HandEyeAccuracy& a) {
@@ -123,6 +136,13 @@ nlohmann::json handEyeAccuracyJson(const ops::HandEyeAccuracy& a) {
         {"Y", {{"trans_mm", vec3Json(a.std_Y.trans_mm)}, {"rot_deg", vec3Json(a.std_Y.rot_deg)}}}}},
       {"tool_error_mm", a.tool_trans_mm},
       {"tool_error_deg", a.tool_rot_deg},
+      {"tool_calibration_error_mm", a.tool_calibration_trans_mm},
+      {"std_tool",
+       {{"trans_mm", vec3Json(a.std_tool.trans_mm)}, {"rot_deg", vec3Json(a.std_tool.rot_deg)}}},
+      {"noise",
+       {{"image_px", a.sigma_px},
+        {"robot_rot_deg", a.robot_rot_deg},
+        {"robot_trans_mm", a.robot_trans_mm}}},
       {"inconsistent_poses", a.inconsistent_poses},
       {"seconds", a.seconds}};
 }

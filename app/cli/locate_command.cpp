@@ -57,6 +57,7 @@ int runLocate(Args& args) {
     }
     j["warnings"] = r.warnings;
     j["seconds"] = r.seconds;
+    predictedErrorJson(r.predicted_error, j);
     printJson(j);
     return 0;
   }
@@ -73,6 +74,7 @@ int runLocate(Args& args) {
   if (r.picked)
     std::printf("  local plane: %d neighbours, RMS %.4f mm\n", r.picked->neighbours,
                 r.picked->rms_mm);
+  printPredictedError(r.predicted_error, "target");
   for (const auto& w : r.warnings) std::printf("  note: %s\n", w.c_str());
   if (!o.out.empty()) std::printf("wrote %s\n", o.out.c_str());
   return 0;

@@ -167,6 +167,7 @@ int runMove(Args& args) {
     j["orientation"] = o.orientation.toString();
     j["executed"] = moved.has_value();
     j["kinematics_source"] = robot ? robot->kinematicsSource() : "virtual:" + rig.robot.model_name;
+    predictedErrorJson(plan.predicted_error, j);
     if (!stale.empty()) {
       j["stale_sections"] = nlohmann::json::array();
       for (const auto& s : stale)
@@ -186,6 +187,7 @@ int runMove(Args& args) {
   std::printf("target in base: (%.3f, %.3f, %.3f) mm, orientation %s\n", t.x(), t.y(), t.z(),
               o.orientation.toString().c_str());
   std::printf("flange pose:    %s\n", formatPose(plan.T_base_flange, conv).c_str());
+  printPredictedError(plan.predicted_error, "flange");
   std::printf("joints (deg):  ");
   for (double q : joints_deg) std::printf(" %9.4f", q);
   std::printf("\n");

@@ -84,9 +84,10 @@ LocateResult locateTarget(const LocateOptions& o, const Progress& progress) {
   o.check();
   const auto start = std::chrono::steady_clock::now();
   std::optional<Pose> T_base_cam;
+  std::optional<RigCalibration> calib;
   if (!o.calib.empty()) {
-    const RigCalibration calib = readCalibration(o.calib);
-    if (calib.handeye && calib.handeye->eyeToHand()) T_base_cam = calib.handeye->X;
+    calib = readCalibration(o.calib);
+    if (calib->handeye && calib->handeye->eyeToHand()) T_base_cam = calib->handeye->X;
   }
   reportProgress(progress, 0.0, "reading " + o.cloud.filename().string());
   const OrganizedCloud cloud = readCloud(o.cloud);
@@ -104,6 +105,10 @@ LocateResult locateTarget(const LocateOptions& o, const Progress& progress) {
   params.point = o.point;
   params.radius_mm = o.radius_mm;
   LocateResult r = locateInCloud(cloud, T_base_cam, params, scaledProgress(progress, 0.1, 1.0));
+  if (calib)
+    r.predicted_error = predictTargetError(*calib, r.T_cam_target.translation());
+  else
+    r.predicted_error.reason = "no calibration file given (--calib)";
   if (!o.out.empty()) writeTarget(o.out, {o.target, r.T_cam_target, r.T_base_target});
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

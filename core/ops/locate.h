@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/geometry/progress.h"
+#include "core/ops/predicted_error.h"
 #include "core/scan/cloud.h"
 #include "core/target/picked_point.h"
 #include "core/target/prism.h"
@@ -48,6 +49,9 @@ struct LocateResult {
   std::optional<PrismLocation> prism;
   std::optional<PickedTarget> picked;
   std::vector<std::string> warnings;
+  // The target's expected error in base from the calibration's covariances (predicted_error.h);
+  // the file adapter fills it (empty with the reason when no calibration or covariance is there).
+  PredictedError predicted_error;
   double seconds = 0;
 };
 

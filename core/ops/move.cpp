@@ -60,8 +60,17 @@ MovePlan planMove(const MoveOptions& o) {
     T_base_target.translation() =
         o.vertex_frame == "cam" ? Eigen::Vector3d(T_base_cam * *o.vertex) : *o.vertex;
   }
-  return planMoveTo(T_base_target, o.orientation, calib.tool->T_flange_tool, o.robot,
-                    o.current_joints, o.workspace);
+  MovePlan plan = planMoveTo(T_base_target, o.orientation, calib.tool->T_flange_tool, o.robot,
+                             o.current_joints, o.workspace);
+  // The expected error of the planned flange position: a measured target (camera frame) carries
+  // the sensor's and the hand-eye's errors too; a target given in base only the tool's and the
+  // robot's.
+  const bool measured = !o.target_file.empty() || o.vertex_frame == "cam";
+  plan.predicted_error =
+      measured ? predictFlangeError(calib, T_base_cam.inverse() * T_base_target.translation(),
+                                    plan.T_base_tool)
+               : predictFlangeErrorForBaseTarget(calib, plan.T_base_tool);
+  return plan;
 }
 
 }  // namespace stria::ops

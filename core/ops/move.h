@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/geometry/transform.h"
+#include "core/ops/predicted_error.h"
 #include "core/robot/dh_robot.h"
 #include "core/robot/positioning.h"
 
@@ -30,6 +31,8 @@ struct MovePlan {
   Pose T_base_tool = Pose::Identity();
   Pose T_base_flange = Pose::Identity();
   Eigen::VectorXd joints;  // radians
+  // planMove only: the planned flange position's expected error (predicted_error.h).
+  PredictedError predicted_error;
 };
 
 // The same from poses already in memory. Throws std::runtime_error with the reason when the pose

@@ -9,6 +9,7 @@
 #include "core/io/session.h"
 #include "core/ops/locate.h"
 #include "core/ops/move.h"
+#include "core/ops/predicted_error.h"
 #include "core/ops/scan.h"
 #include "core/robot/positioning.h"
 #include "core/sim/capture.h"
@@ -106,7 +107,12 @@ PositioningSummary summarise(const std::vector<PositioningCase>& a,
       s.max_touch_error_mm = std::max(s.max_touch_error_mm, c.touch_error_mm);
       s.mean_touch_error_mm += c.touch_error_mm;
       ++s.cases;
+      if (c.predicted_error_mm && *c.predicted_error_mm > 0) {
+        s.prediction_ratio += std::pow(c.error_mm / *c.predicted_error_mm, 2);
+        ++s.predicted;
+      }
     }
+  s.prediction_ratio = s.predicted > 0 ? std::sqrt(s.prediction_ratio / s.predicted) : 0.0;
   if (s.cases > 0) {
     s.mean_error_mm /= s.cases;
     s.mean_touch_error_mm /= s.cases;
@@ -225,6 +231,12 @@ PositioningReport runPositioningExperiments(const PositioningOptions& o, const P
                                        o.rig.robot.nominal, taught->joints);
       c.vision_flange = move.T_base_flange.translation();
       c.error_mm = (c.vision_flange - c.theoretical_flange).norm();
+      // The error the calibration predicts there (from the calibration file only).
+      const PredictedError predicted = predictFlangeError(
+          calib, calib.handeye->X.inverse() * T_base_target.translation(), move.T_base_tool);
+      c.predicted_error_mm = predicted.mm;
+      c.predicted_error_largest = predicted.largest;
+      c.predicted_error_reason = predicted.reason;
       // Touch test: the robot really goes there.
       const auto moved = robot.moveTo(move.T_base_flange);
       if (!moved) throw std::runtime_error("demo: the virtual robot refused the move of " + name);

@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct PositioningCase {
   double touch_error_mm = 0;
   double vertex_error_mm = 0;  // located vs true vertex
   std::string failure;         // why the case has no result (e.g. the prism was not found)
+  // The error the calibration predicts for the vision-guided flange (predicted_error.h: 1 sigma,
+  // 3D) and its largest source; empty with the reason when the file lacks a covariance.
+  std::optional<double> predicted_error_mm;
+  std::string predicted_error_largest, predicted_error_reason;
 };
 
 struct PositioningSummary {
@@ -46,6 +51,9 @@ struct PositioningSummary {
   double max_touch_error_mm = 0, mean_touch_error_mm = 0;
   int cases = 0;   // with a result
   int failed = 0;  // without one (see PositioningCase::failure)
+  // RMS over the cases with a prediction of error_mm / predicted_error_mm (0 when none has one).
+  double prediction_ratio = 0;
+  int predicted = 0;  // cases with a prediction
 };
 
 struct PositioningOptions {

@@ -28,6 +28,17 @@ TEST(CliDemo, PositioningJsonKeys) {
   EXPECT_TRUE(j["summary"].contains("max_error_mm"));
   EXPECT_TRUE(j["summary"].contains("mean_error_mm"));
   EXPECT_TRUE(j["handeye"]["methods"].contains("refined"));
+  // Issue 17: every case with the error the calibration predicts, the summary with the ratio.
+  for (const char* list : {"multi_position", "multi_angle"})
+    for (const auto& c : j[list]) {
+      ASSERT_TRUE(c.contains("predicted_error_mm")) << c.dump();
+      ASSERT_TRUE(c["predicted_error_mm"].is_number()) << c.dump();
+      EXPECT_GT(c["predicted_error_mm"].get<double>(), 0);
+      EXPECT_TRUE(c.contains("predicted_error_largest")) << c.dump();
+    }
+  ASSERT_TRUE(j["summary"].contains("prediction_ratio"));
+  EXPECT_GT(j["summary"]["prediction_ratio"].get<double>(), 0);
+  EXPECT_EQ(j["summary"]["predicted_cases"], 12);
 
   const auto bad =
       runStria("demo --no-positioning --error-budget --work '" + (tmp / "e").string() + "'");

@@ -2,7 +2,9 @@
 // handeye -> scan in base -> locate -> move, with the exit codes and JSON keys scripts rely on.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "support/test_support.h"
 
@@ -43,7 +45,9 @@ TEST(CliPositioning, CalibrateHandEyeScanLocateMove) {
     ASSERT_TRUE(j["methods"].contains(m)) << m;
     expectKeys(j["methods"][m], {"X", "Y", "rot_deg", "trans_mm"});
   }
-  expectKeys(j["std"], {"X", "Y"});
+  expectKeys(j["std"], {"X", "Y", "tool"});
+  expectKeys(j["noise"], {"image_px", "robot_rot_deg", "robot_trans_mm"});
+  EXPECT_GT(j["noise"]["robot_trans_mm"].get<double>(), 0);
   EXPECT_EQ(j["residuals"].size(), 12u);
   // The pairs route, and bad usage.
   r = runStria("calibrate handeye --pairs " + q(tmp / "s/handeye/pairs.yaml") +
@@ -68,6 +72,12 @@ TEST(CliPositioning, CalibrateHandEyeScanLocateMove) {
   expectKeys(j["planes"][0], {"rms_mm", "inliers"});
   // The rig's prism (60 x 40 x 80 at (760, 20), yaw 25): its apex is 40 mm above the table.
   EXPECT_NEAR(j["vertex_base_mm"][2].get<double>(), 40.0, 1.0);
+  // The target's expected error from the calibration's covariances (issue 17).
+  ASSERT_TRUE(j["predicted_error_mm"].is_number()) << j.dump();
+  EXPECT_GT(j["predicted_error_mm"].get<double>(), 0.001);
+  EXPECT_LT(j["predicted_error_mm"].get<double>(), 2.0);
+  EXPECT_TRUE(j["predicted_error_largest"].is_string());
+  expectKeys(j["predicted_error_contributions"], {"camera", "laser_planes", "handeye"});
 
   r = runStria("move --calib " + c + " --target " + q(tmp / "target.yaml") +
                " --orientation kuka-abc:0,0,180 --robot virtual --json");
@@ -78,6 +88,34 @@ TEST(CliPositioning, CalibrateHandEyeScanLocateMove) {
   EXPECT_EQ(j["joints_deg"].size(), 6u);
   // Tool pointing down 150 mm: the flange is 150 mm above the vertex.
   EXPECT_NEAR(j["T_base_flange"][11].get<double>(), 40.0 + 150.0, 1.5);
+  ASSERT_TRUE(j["predicted_error_mm"].is_number()) << j.dump();
+  expectKeys(j["predicted_error_contributions"],
+             {"camera", "laser_planes", "handeye", "tool", "robot"});
+  EXPECT_TRUE(j["predicted_error_largest"].is_string());
+  EXPECT_FALSE(j.contains("predicted_error_reason"));
+  // A calibration file without the covariances (as written before issue 17): null + the reason.
+  {
+    std::ifstream in(tmp / "c.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    // Drop the tool section's covariance (the last section; one sequence of 36 numbers).
+    const auto at = yaml.rfind("   covariance:");
+    ASSERT_NE(at, std::string::npos);
+    const auto end = yaml.find(']', at);
+    yaml.erase(at, end + 2 - at);
+    std::ofstream(tmp / "old.yaml") << yaml;
+  }
+  r = runStria("move --calib " + q(tmp / "old.yaml") + " --target " + q(tmp / "target.yaml") +
+               " --orientation kuka-abc:0,0,180 --dry-run --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["predicted_error_mm"].is_null()) << j.dump();
+  EXPECT_TRUE(j["predicted_error_largest"].is_null());
+  ASSERT_TRUE(j.contains("predicted_error_reason"));
+  EXPECT_NE(j["predicted_error_reason"].get<std::string>().find("tool section has no covariance"),
+            std::string::npos)
+      << j.dump();
   r = runStria("move --calib " + c +
                " --vertex 3000,0,40 --frame base --orientation "
                "kuka-abc:0,0,180 --dry-run");
