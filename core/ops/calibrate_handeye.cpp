@@ -218,6 +218,10 @@ CalibrateHandEyeResult solveHandEye(const HandEyeData& in, const HandEyeParams& 
   if (r.T_flange_tool && refined) {
     r.tool_covariance = handeye::composedCovariance(r.chosen.Y, r.T_tool_board->inverse(),
                                                     r.refined.covariance.bottomRightCorner<6, 6>());
+    if (in.tool_board_sigma_mm > 0 || in.tool_board_sigma_deg > 0)
+      *r.tool_covariance +=
+          handeye::drawingCovariance(r.chosen.Y, *r.T_tool_board,
+                                     in.tool_board_sigma_deg * M_PI / 180, in.tool_board_sigma_mm);
     r.std_tool = handeye::poseStd(*r.tool_covariance);
   }
 

@@ -76,9 +76,8 @@ std::string cameraAndLaser(const RigCalibration& calib, const Eigen::Vector3d& p
   if (!calib.camera) return "the calibration has no camera section";
   const CameraSection& cs = *calib.camera;
   const CameraModel& cam = cs.model;
-  double std_sum = cs.std_fx + cs.std_fy + cs.std_cx + cs.std_cy;
-  for (double s : cs.std_dist) std_sum += s;
-  if (!(std_sum > 0)) return "the camera section has no standard deviations (std_fx ... all 0)";
+  if (!(cs.std_fx + cs.std_fy > 0))
+    return "the camera section has no standard deviations (std_fx, std_fy both 0)";
 
   // The plane the target lies on, and the laser's share.
   Plane plane;
@@ -123,17 +122,19 @@ std::string cameraAndLaser(const RigCalibration& calib, const Eigen::Vector3d& p
     return "the calibration has neither a galvo nor a laser section";
   }
 
-  // Camera: each intrinsic by its std, the pixel held, the ray turned, the plane the same.
+  // Camera: fx and fy each by its std, the pixel held, the ray turned, the plane the same. Left
+  // out: cx and cy, whose error turns the whole camera frame, which the laser planes and the
+  // hand-eye, calibrated through the same camera model, absorb (docs/accuracy.md: 0.05 px of cx
+  // turns everything by 24 urad); and the distortion coefficients, whose marginal stds without
+  // their strong correlations (not in the file) overstate their effect many times. Kept in,
+  // these gave 0.5 mm at the paper rig's targets against 0.2 mm actual.
   Share camera{"camera"};
   const Eigen::Vector2d uv = cam.project(p_cam);
-  const std::array<double, 9> stds = {cs.std_fx,      cs.std_fy,      cs.std_cx,
-                                      cs.std_cy,      cs.std_dist[0], cs.std_dist[1],
-                                      cs.std_dist[2], cs.std_dist[3], cs.std_dist[4]};
-  for (int j = 0; j < 9; ++j) {
+  const std::array<double, 2> stds = {cs.std_fx, cs.std_fy};
+  for (int j = 0; j < 2; ++j) {
     if (!(stds[j] > 0)) continue;
     CameraModel c = cam;
-    double* params[9] = {&c.fx,      &c.fy,      &c.cx,      &c.cy,     &c.dist.k1,
-                         &c.dist.k2, &c.dist.p1, &c.dist.p2, &c.dist.k3};
+    double* params[2] = {&c.fx, &c.fy};
     *params[j] += stds[j];
     const auto q = rayPlane(c.ray(uv), plane);
     if (!q) continue;

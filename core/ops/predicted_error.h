@@ -5,8 +5,10 @@
 // is the RMS of the 3D error's length; each source's share the same way.
 //
 // Sources and what the calibration file gives for them:
-//  - camera: the intrinsics' standard deviations (camera section std_*), independent; the
-//    target's pixel held, its ray turned, the same laser plane;
+//  - camera: the standard deviations of fx and fy (camera section std_fx, std_fy), independent;
+//    the target's pixel held, its ray turned, the same laser plane (cx, cy turn the whole frame,
+//    which the laser planes and the hand-eye absorb; the distortion's marginal stds without
+//    their correlations, which the file does not hold, overstate it many times);
 //  - laser_planes: galvo: the fitted phi(U) curve's standard error at the target's voltage, from
 //    the per-voltage plane angles' residuals about the model (galvo section phi_residuals_rad:
 //    sigma^2 = sum r^2 / (V - p), var phi(U) = sigma^2 h(U)^T (H^T H)^-1 h(U), p coefficients);

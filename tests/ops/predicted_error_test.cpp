@@ -114,7 +114,7 @@ TEST(PredictedError, MissingCovarianceGivesNoFigureButTheReason) {
   }
   {
     RigCalibration c = completeCalibration();
-    c.camera->std_fx = c.camera->std_fy = c.camera->std_cx = c.camera->std_cy = 0;
+    c.camera->std_fx = c.camera->std_fy = 0;
     const PredictedError e = predictTargetError(c, p_cam);
     EXPECT_FALSE(e.mm);
     EXPECT_NE(e.reason.find("camera section has no standard deviations"), std::string::npos);
