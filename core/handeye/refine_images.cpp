@@ -239,7 +239,11 @@ Eigen::Matrix<double, 12, 12> noisyCovariance(NoisyBuilt& built) {
 
 ceres::Solver::Summary solveChecked(ceres::Problem* problem, int max_iterations) {
   ceres::Solver::Summary summary;
-  ceres::Solve(solverOptions(max_iterations), problem, &summary);
+  // The nuisance poses are independent of each other: Schur-eliminate them (a 12 x 12 reduced
+  // system instead of a dense QR over every nuisance).
+  ceres::Solver::Options so = solverOptions(max_iterations);
+  so.linear_solver_type = ceres::DENSE_SCHUR;
+  ceres::Solve(so, problem, &summary);
   if (!summary.IsSolutionUsable() &&
       !(summary.termination_type == ceres::FAILURE && std::isfinite(summary.initial_cost)))
     throw std::runtime_error("hand-eye image refinement: the solver failed: " + summary.message);
