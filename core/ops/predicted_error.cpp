@@ -93,13 +93,18 @@ std::string cameraAndLaser(const RigCalibration& calib, const Eigen::Vector3d& p
     const auto u = voltageThrough(g.model, g.voltages, p_cam);
     if (!u) return "no laser plane of the galvo model passes through the target";
     plane = g.model.planeAt(*u);
+    // The residuals' scale, robustly (1.4826 x the median absolute residual, with the degrees of
+    // freedom correction): one badly supported voltage (wide12: 3 mrad among 0.1 mrad) would
+    // otherwise set the whole curve's error.
     Eigen::MatrixXd H(V, P);
-    double ss = 0;
+    std::vector<double> abs_r;
     for (size_t i = 0; i < V; ++i) {
       for (size_t k = 0; k < P; ++k) H(i, k) = std::pow(g.voltages[i] - g.model.u0, k);
-      ss += g.phi_residuals_rad[i] * g.phi_residuals_rad[i];
+      abs_r.push_back(std::abs(g.phi_residuals_rad[i]));
     }
-    const double s2 = ss / static_cast<double>(V - P);
+    std::nth_element(abs_r.begin(), abs_r.begin() + V / 2, abs_r.end());
+    const double robust = 1.4826 * abs_r[V / 2];
+    const double s2 = robust * robust * static_cast<double>(V) / static_cast<double>(V - P);
     Eigen::VectorXd h(P);
     for (size_t k = 0; k < P; ++k) h(k) = std::pow(*u - g.model.u0, k);
     const double var_phi = s2 * h.dot((H.transpose() * H).ldlt().solve(h));

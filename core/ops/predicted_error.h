@@ -11,7 +11,8 @@
 //    their correlations, which the file does not hold, overstate it many times);
 //  - laser_planes: galvo: the fitted phi(U) curve's standard error at the target's voltage, from
 //    the per-voltage plane angles' residuals about the model (galvo section phi_residuals_rad:
-//    sigma^2 = sum r^2 / (V - p), var phi(U) = sigma^2 h(U)^T (H^T H)^-1 h(U), p coefficients);
+//    sigma = 1.4826 median |r| sqrt(V / (V - p)), var phi(U) = sigma^2 h(U)^T (H^T H)^-1 h(U),
+//    p coefficients);
 //    a fixed laser: the plane's offset std (laser section std_offset_mm);
 //  - handeye: the covariance of X = T_base_cam (handeye section covariance, which includes the
 //    robot pose noise estimated from the data);
