@@ -71,3 +71,16 @@ foreach(source IN LISTS bench_sources)
   add_executable(${name} "${source}")
   target_link_libraries(${name} PRIVATE stria_core benchmark::benchmark benchmark::benchmark_main)
 endforeach()
+
+# Labels for a short loop: `ctest -L quick` runs every test not named in tests/slow_tests.txt
+# (measured on 2 cores, see that file); `ctest -L slow` the others; CI runs everything. The
+# labels are set when ctest reads the tests, after the GoogleTest discovery files above.
+set(STRIA_TEST_TARGETS)
+foreach(module IN LISTS STRIA_TEST_MODULES ITEMS cell gui)
+  if(TARGET ${module}_tests)
+    list(APPEND STRIA_TEST_TARGETS ${module}_tests)
+  endif()
+endforeach()
+configure_file(label_tests.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/label_tests.cmake" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+             "${CMAKE_CURRENT_BINARY_DIR}/label_tests.cmake")

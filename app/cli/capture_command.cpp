@@ -60,7 +60,14 @@ nlohmann::json planJson(const std::filesystem::path& session, const ops::PlanCap
   return {{"session", session.string()},
           {"planned", r.planned},
           {"captured", r.captured},
-          {"skipped", r.skipped}};
+          {"skipped", r.skipped},
+          {"keep_out_refused", r.keep_out_refused}};
+}
+
+void printKeepOutRefusals(const ops::PlanCaptureResult& r) {
+  if (r.keep_out_refused > 0)
+    std::printf("  %d candidate(s) refused near a keep-out volume (last: %s)\n", r.keep_out_refused,
+                r.last_keep_out.c_str());
 }
 
 }  // namespace
@@ -88,6 +95,7 @@ int runCaptureCamera(Args& args) {
     std::printf("%zu of %d planned views captured in %s\n", r.captured.size(), r.planned,
                 (session / "camera").string().c_str());
     for (const auto& k : r.skipped) std::printf("  skipped: %s\n", k.c_str());
+    printKeepOutRefusals(r);
   }
   return 0;
 }
@@ -101,10 +109,11 @@ int runCaptureHandEye(Args& args) {
   o.board_spec = boardOption(args, devices, rig);
   o.poses = static_cast<int>(args.integer("--plan", o.poses));
   if (auto v = args.value("--setup")) {
-    if (*v == "eye-in-hand")
-      o.setup = handeye::Setup::EyeInHand;
-    else if (*v != "eye-to-hand")
-      throw UsageError("capture handeye: --setup must be eye-to-hand or eye-in-hand");
+    try {
+      o.setup = tableParse(handeye::setups(), *v, "capture handeye: --setup");
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
   }
   const uint64_t seed = static_cast<uint64_t>(args.integer("--seed", 1));
   const bool json = args.flag("--json");
@@ -126,6 +135,7 @@ int runCaptureHandEye(Args& args) {
     std::printf("%zu of %d planned poses captured in %s\n", r.captured.size(), r.planned,
                 (session / "handeye").string().c_str());
     for (const auto& k : r.skipped) std::printf("  skipped: %s\n", k.c_str());
+    printKeepOutRefusals(r);
   }
   return 0;
 }

@@ -14,6 +14,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/common.h"
 #include "core/io/robot_model_file.h"
+#include "core/sim/rig_collision.h"
 #include "core/sim/virtual_cell_service.h"
 
 namespace stria::cli {
@@ -104,6 +105,13 @@ int runVirtualCell(Args& args) {
 
   const std::string rig_name = rig.name;
   const std::string robot_model = rig.robot.model_name;
+  // What stands in this cell, as its users declare it in their devices file (keep_out).
+  const KeepOut keep_out = sim::rigKeepOut(rig);
+  nlohmann::json keep_out_json = nlohmann::json::array();
+  for (const KeepOutBox& b : keep_out.boxes)
+    keep_out_json.push_back({{"name", b.name},
+                             {"min", {b.min.x(), b.min.y(), b.min.z()}},
+                             {"max", {b.max.x(), b.max.y(), b.max.z()}}});
   sim::VirtualCellService service(std::move(rig), o);
   service.cell().setBoardMounted(!board_off);
   const sim::VirtualCellEndpoints e = service.endpoints();
@@ -116,6 +124,7 @@ int runVirtualCell(Args& args) {
                                        {"rtde_port", e.rtde_port},
                                        {"secondary_port", e.secondary_port},
                                        {"robot_model", robot_model},
+                                       {"keep_out", keep_out_json},
                                        {"pid", getpid()}}
                             .dump()
                             .c_str());
@@ -126,6 +135,9 @@ int runVirtualCell(Args& args) {
     std::printf("  galvo   %s  (galvo/laser line protocol)\n", e.galvo_url.c_str());
     std::printf("  robot   %s  RTDE %d, secondary %d  (Universal Robots controller, arm %s)\n",
                 e.robot_host.c_str(), e.rtde_port, e.secondary_port, robot_model.c_str());
+    for (const KeepOutBox& b : keep_out.boxes)
+      std::printf("  keep-out %s  (declare it in the devices file: keep_out)\n",
+                  b.toString().c_str());
     std::printf("stdin: 'board on' / 'board off' / 'status' / 'quit'; Ctrl-C stops\n");
   }
   std::fflush(stdout);

@@ -13,6 +13,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
@@ -38,6 +39,19 @@ bool allVirtual(const devices::DeviceConfig& c) {
   return c.camera == "virtual" && c.galvo == "virtual" && c.robot == "virtual";
 }
 
+// Keep-out boxes as the dialog's text: one NAME:xmin,ymin,zmin,xmax,ymax,zmax per line.
+QString keepOutText(const KeepOut& k) {
+  QStringList lines;
+  for (const KeepOutBox& b : k.boxes) lines << q(b.toString());
+  return lines.join('\n');
+}
+std::vector<KeepOutBox> parseKeepOutText(const QString& text) {
+  std::vector<KeepOutBox> boxes;
+  for (const QString& line : text.split('\n', Qt::SkipEmptyParts))
+    if (!line.trimmed().isEmpty()) boxes.push_back(KeepOutBox::parse(s(line.trimmed())));
+  return boxes;
+}
+
 // Everything of a DeviceConfig the dialog edits, as QSettings keys (also used to compare two).
 QVariantMap toMap(const devices::DeviceConfig& c) {
   QVariantMap m;
@@ -61,6 +75,10 @@ QVariantMap toMap(const devices::DeviceConfig& c) {
     m[QString("robot/workspace_min_") + axes[i]] = c.ur.workspace.min[i];
     m[QString("robot/workspace_max_") + axes[i]] = c.ur.workspace.max[i];
   }
+  const KeepOut& k = c.ur.workspace.keep_out;
+  m["robot/keep_out_declared"] = k.declared;
+  m["robot/keep_out"] = keepOutText(k);
+  m["robot/keep_out_clearance_mm"] = k.clearance_mm;
   return m;
 }
 
@@ -95,6 +113,15 @@ devices::DeviceConfig fromMap(const QVariantMap& m) {
     auto& w = c.ur.workspace;
     w.min[i] = m.value(QString("robot/workspace_min_") + axes[i], w.min[i]).toDouble();
     w.max[i] = m.value(QString("robot/workspace_max_") + axes[i], w.max[i]).toDouble();
+  }
+  KeepOut& k = c.ur.workspace.keep_out;
+  k.declared = m.value("robot/keep_out_declared", false).toBool();
+  k.clearance_mm = m.value("robot/keep_out_clearance_mm", k.clearance_mm).toDouble();
+  try {
+    k.boxes = parseKeepOutText(m.value("robot/keep_out").toString());
+  } catch (const std::invalid_argument&) {
+    k.declared = false;  // a hand-edited settings file: planning stays refused until fixed
+    k.boxes.clear();
   }
   return c;
 }
@@ -536,6 +563,27 @@ QWidget* DeviceSettingsDialog::buildRobot() {
     grid->addWidget(workspace_[i], 1 + i / 3, 1 + i % 3);
   }
   uf->addRow(workspace_box_);
+  keep_out_declared_ = new QCheckBox(
+      tr("Keep-out volumes declared (planned moves keep the board out of them)"), box);
+  keep_out_declared_->setObjectName("keepOutDeclared");
+  keep_out_declared_->setToolTip(
+      tr("The table, fixtures and stands near the robot, as boxes in the robot base frame. The "
+         "camera and hand-eye pose plans refuse to plan for a real robot until they are "
+         "declared; declared and empty means nothing is near."));
+  uf->addRow(keep_out_declared_);
+  keep_out_ = new QPlainTextEdit(box);
+  keep_out_->setObjectName("keepOut");
+  keep_out_->setPlaceholderText(
+      tr("one box per line, mm in the base frame, e.g.\n"
+         "table:0,-600,-100,1500,600,0"));
+  keep_out_->setFixedHeight(keep_out_->fontMetrics().lineSpacing() * 4 + 12);
+  uf->addRow(tr("Keep-out boxes"), keep_out_);
+  keep_out_clearance_ = new QDoubleSpinBox(box);
+  keep_out_clearance_->setObjectName("keepOutClearance");
+  keep_out_clearance_->setRange(0, 500);
+  keep_out_clearance_->setDecimals(0);
+  keep_out_clearance_->setSuffix(tr(" mm"));
+  uf->addRow(tr("Clearance"), keep_out_clearance_);
   connect(robot_mode_, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
           &DeviceSettingsDialog::updateVisibility);
   connect(limit_workspace_, &QCheckBox::toggled, this, &DeviceSettingsDialog::updateVisibility);
@@ -620,6 +668,10 @@ devices::DeviceConfig DeviceSettingsDialog::config() const {
       c.ur.workspace.min[i] = workspace_[i]->value();
       c.ur.workspace.max[i] = workspace_[3 + i]->value();
     }
+  KeepOut& k = c.ur.workspace.keep_out;
+  k.declared = keep_out_declared_->isChecked();
+  k.clearance_mm = keep_out_clearance_->value();
+  if (k.declared) k.boxes = parseKeepOutText(keep_out_->toPlainText());  // throws naming the line
   return c;
 }
 
@@ -705,6 +757,9 @@ void DeviceSettingsDialog::setConfig(const devices::DeviceConfig& c) {
     workspace_[i]->setValue(limited ? w.min[i] : -1000);
     workspace_[3 + i]->setValue(limited ? w.max[i] : 1000);
   }
+  keep_out_declared_->setChecked(w.keep_out.declared);
+  keep_out_->setPlainText(keepOutText(w.keep_out));
+  keep_out_clearance_->setValue(w.keep_out.clearance_mm);
   updateVisibility();
 }
 
@@ -773,8 +828,9 @@ void DeviceSettingsDialog::findCameras() {
 
 void DeviceSettingsDialog::testConnection() {
   if (busy_) return;
-  const devices::DeviceConfig c = config();
+  devices::DeviceConfig c;
   try {
+    c = config();
     c.check();
   } catch (const std::exception& e) {
     showStatus(q(e.what()).toHtmlEscaped(), true);
@@ -826,8 +882,9 @@ void DeviceSettingsDialog::resetToVirtualRig() {
 
 void DeviceSettingsDialog::accept() {
   if (busy_) return;
-  const devices::DeviceConfig c = config();
+  devices::DeviceConfig c;
   try {
+    c = config();
     c.check();
   } catch (const std::exception& e) {
     showStatus(q(e.what()).toHtmlEscaped(), true);
@@ -929,12 +986,19 @@ bool DeviceSettingsDialog::loadDevicesFile(const QString& file) {
     return false;
   }
   // What a devices file holds replaces the form's; its other options stay.
-  devices::DeviceConfig c = config();
+  devices::DeviceConfig c;
+  try {
+    c = config();
+  } catch (const std::exception&) {
+    c.ur.workspace = {};  // the form's keep-out text is replaced below anyway
+  }
   c.camera = loaded.camera;
   c.galvo = loaded.galvo;
   c.robot = loaded.robot;
   c.robot_model = loaded.robot_model;
   c.ur.speed_limits = loaded.ur.speed_limits;
+  c.ur.data_timeout_s = loaded.ur.data_timeout_s;
+  c.ur.workspace.keep_out = loaded.ur.workspace.keep_out;
   setConfig(c);
   showStatus(tr("Loaded the devices from '%1'; OK opens them.").arg(file).toHtmlEscaped(), false);
   return true;

@@ -11,6 +11,7 @@
 #include "app/gui/workbench.h"
 
 class QCheckBox;
+class QPlainTextEdit;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -115,6 +116,9 @@ class DeviceSettingsDialog : public QDialog {
   QCheckBox* limit_workspace_;
   QWidget* workspace_box_;
   QDoubleSpinBox* workspace_[6];  // min x y z, max x y z
+  QCheckBox* keep_out_declared_;
+  QPlainTextEdit* keep_out_;  // one NAME:xmin,ymin,zmin,xmax,ymax,zmax per line
+  QDoubleSpinBox* keep_out_clearance_;
 
   QLabel* status_;
   QPushButton *test_, *reset_, *ok_, *save_, *load_;

@@ -2,7 +2,10 @@
 
 #include <QMetaObject>
 #include <QPointer>
+#include <QSettings>
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 
 namespace stria::gui {
 
@@ -13,13 +16,17 @@ void LiveFeed::start(devices::Camera* camera, double max_fps) {
   stop();
   if (!camera) return;
   running_ = true;
+  setMaxFps(max_fps);
+  fps_ = 0;
+  shown_fps_ = 0;
+  last_shown_s_ = -1;
   QPointer<LiveFeed> self(this);
-  thread_ = std::thread([this, self, camera, max_fps] {
+  thread_ = std::thread([this, self, camera] {
     using clock = std::chrono::steady_clock;
-    const auto period = std::chrono::duration<double>(1.0 / max_fps);
     auto last = clock::now();
     while (running_) {
       const auto begin = clock::now();
+      const auto period = std::chrono::duration<double>(1.0 / max_fps_);
       devices::Frame frame;
       try {
         frame = camera->grab(2000);
@@ -48,6 +55,14 @@ void LiveFeed::start(devices::Camera* camera, double max_fps) {
             [self] {
               if (!self) return;
               self->delivered_ = true;
+              const double t =
+                  std::chrono::duration<double>(clock::now().time_since_epoch()).count();
+              if (self->last_shown_s_ >= 0 && t > self->last_shown_s_) {
+                const double rate = 1.0 / (t - self->last_shown_s_);
+                self->shown_fps_ =
+                    self->shown_fps_ == 0 ? rate : 0.8 * self->shown_fps_ + 0.2 * rate;
+              }
+              self->last_shown_s_ = t;
               emit self->frameReady();
             },
             Qt::QueuedConnection);
@@ -56,6 +71,18 @@ void LiveFeed::start(devices::Camera* camera, double max_fps) {
     }
   });
 }
+
+void LiveFeed::setMaxFps(double max_fps) { max_fps_ = std::clamp(max_fps, 1.0, 200.0); }
+
+double LiveFeed::configuredMaxFps() {
+  if (const char* env = std::getenv("STRIA_LIVE_FPS")) {
+    const double v = std::atof(env);
+    if (v > 0) return std::clamp(v, 1.0, 200.0);
+  }
+  return std::clamp(QSettings().value("view/live_fps", 30.0).toDouble(), 1.0, 200.0);
+}
+
+void LiveFeed::rememberMaxFps(double max_fps) { QSettings().setValue("view/live_fps", max_fps); }
 
 void LiveFeed::stop() {
   running_ = false;

@@ -103,6 +103,19 @@ void MainWindow::buildCentral() {
   pause->setObjectName("livePause");
   connect(pause, &QAction::toggled, this, [this](bool) { updateLiveFeed(); });
   actions_["livePause"] = pause;
+  // The live rate: a real camera gives 30-100 frames/s, the virtual rig renders each one.
+  auto* rate = new QComboBox(live_bar);
+  rate->setObjectName("liveRate");
+  rate->setToolTip(tr("Most frames per second the live view grabs"));
+  for (const int fps : {5, 10, 15, 30, 60}) rate->addItem(tr("%1 frames/s").arg(fps), fps);
+  const int remembered = rate->findData(qRound(LiveFeed::configuredMaxFps()));
+  rate->setCurrentIndex(remembered >= 0 ? remembered : rate->findData(30));
+  connect(rate, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this, rate](int) {
+    const double fps = rate->currentData().toDouble();
+    LiveFeed::rememberMaxFps(fps);
+    feed_->setMaxFps(fps);
+  });
+  live_bar->addWidget(rate);
   lv->addWidget(live_bar);
   lv->addWidget(live_view_, 1);
   tabs_->addTab(live, tr("Live view"));
@@ -407,7 +420,7 @@ void MainWindow::updateLiveFeed() {
   const bool want = workbench_.hasDevices() && tabs_->currentIndex() == 0 && !wizard_open_ &&
                     !(action("livePause") && action("livePause")->isChecked());
   if (want && !feed_->running())
-    feed_->start(workbench_.devices().camera, 8);
+    feed_->start(workbench_.devices().camera, LiveFeed::configuredMaxFps());
   else if (!want && feed_->running())
     feed_->stop();
 }
@@ -417,8 +430,8 @@ void MainWindow::onFrame() {
   if (frame.image.empty()) return;
   live_view_->setBitDepth(frame.bit_depth);
   live_view_->setImage(frame.image);
-  live_view_->setFrameRate(feed_->fps());
-  devices_panel_->setLiveFps(feed_->fps());
+  live_view_->setFrameRate(feed_->shownFps());
+  devices_panel_->setLiveFps(feed_->shownFps());
 }
 
 void MainWindow::runWizard(QWidget* wizard) {

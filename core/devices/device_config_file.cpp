@@ -8,6 +8,32 @@
 
 namespace stria::devices {
 
+namespace {
+
+// keep_out: a sequence of {name, min: [x, y, z], max: [x, y, z]} (mm, robot base); [] declares
+// that nothing is to be avoided.
+KeepOut readKeepOut(const YamlMap& m) {
+  const cv::FileNode list = m.raw("keep_out");
+  if (!list.isSeq()) m.fail("keep_out", "must be a sequence of {name, min: [x,y,z], max: [x,y,z]}");
+  KeepOut k;
+  k.declared = true;
+  for (int i = 0; i < static_cast<int>(list.size()); ++i) {
+    const std::string where = "keep_out[" + std::to_string(i) + "]";
+    if (!list[i].isMap()) m.fail(where, "must be a map {name, min: [x,y,z], max: [x,y,z]}");
+    const YamlMap e(list[i], m.file(), where);
+    KeepOutBox box;
+    box.name = e.getString("name");
+    const std::vector<double> lo = e.getReals("min", 3), hi = e.getReals("max", 3);
+    box.min = Eigen::Vector3d(lo[0], lo[1], lo[2]);
+    box.max = Eigen::Vector3d(hi[0], hi[1], hi[2]);
+    if ((box.min.array() > box.max.array()).any()) e.fail("min", "must be <= max on every axis");
+    k.boxes.push_back(box);
+  }
+  return k;
+}
+
+}  // namespace
+
 DeviceConfig readDeviceConfig(const std::filesystem::path& file) {
   cv::FileStorage fs;
   try {
@@ -36,6 +62,12 @@ DeviceConfig readDeviceConfig(const std::filesystem::path& file) {
     if (!(c.ur.data_timeout_s > 0) || c.ur.data_timeout_s > 60)
       m.fail("robot_data_timeout_s", "must be in (0, 60] seconds");
   }
+  if (m.has("keep_out")) c.ur.workspace.keep_out = readKeepOut(m);
+  if (m.has("keep_out_clearance_mm")) {
+    c.ur.workspace.keep_out.clearance_mm = m.getReal("keep_out_clearance_mm");
+    if (!(c.ur.workspace.keep_out.clearance_mm >= 0) || c.ur.workspace.keep_out.clearance_mm > 500)
+      m.fail("keep_out_clearance_mm", "must be in [0, 500] mm");
+  }
   try {
     c.check();
   } catch (const std::invalid_argument& e) {
@@ -55,6 +87,20 @@ void writeDeviceConfig(const std::filesystem::path& file, const DeviceConfig& c)
     f << "max_linear_mm_s" << c.ur.speed_limits.max_linear_mm_s;
     f << "max_joint_deg_s" << c.ur.speed_limits.max_joint_deg_s;
     f << "robot_data_timeout_s" << c.ur.data_timeout_s;
+    const KeepOut& k = c.ur.workspace.keep_out;
+    if (k.declared) {
+      f << "keep_out"
+        << "[";
+      for (const KeepOutBox& box : k.boxes) {
+        f << "{";
+        writeYamlString(f, "name", box.name);
+        f << "min" << std::vector<double>{box.min.x(), box.min.y(), box.min.z()};
+        f << "max" << std::vector<double>{box.max.x(), box.max.y(), box.max.z()};
+        f << "}";
+      }
+      f << "]";
+      f << "keep_out_clearance_mm" << k.clearance_mm;
+    }
   });
 }
 

@@ -9,6 +9,10 @@
 //   max_linear_mm_s: 150                # optional, never above the reduced-speed limits
 //   max_joint_deg_s: 20
 //   robot_data_timeout_s: 1             # optional: no robot data this long = link lost
+//   keep_out:                           # what the arm and what it carries must avoid (mm, base);
+//     - {name: table, min: [0, -600, -100], max: [1500, 600, 0]}   # [] = nothing there
+//   keep_out_clearance_mm: 10           # optional, default 10
+// Without keep_out, the pose planners refuse to plan for a real robot (core/robot/keep_out.h).
 #include <filesystem>
 
 #include "core/devices/device_set.h"

@@ -72,6 +72,12 @@ DeviceSet::DeviceSet(const DeviceConfig& config, const VirtualDevicesFactory& ma
   }
   if (config.robot == "virtual") {
     robot_ = &cell_->robot();
+    // Keep-out volumes declared in the devices file replace the virtual cell's own.
+    if (config.ur.workspace.keep_out.declared) {
+      WorkspaceBox box = robot_->workspace();
+      box.keep_out = config.ur.workspace.keep_out;
+      robot_->setWorkspace(box);
+    }
   } else if (config.robot != "none") {
     const UrAddress a = parseUrAddress(config.robot);
     UrRobotOptions ur = config.ur;

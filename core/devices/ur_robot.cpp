@@ -648,6 +648,10 @@ void UrRobot::moveJoints(const Eigen::VectorXd& q, double joint_speed_deg_s) {
   if ((p.array() < workspace_.min.array()).any() || (p.array() > workspace_.max.array()).any())
     refuse("moveJoints: flange target outside the workspace box");
   requireReady("moveJoints");
+  const Eigen::VectorXd q_now = status().joints;
+  if (q_now.size() != q.size()) refuse("moveJoints: no joint reading from the controller yet");
+  if (auto hit = jointPathKeepOutHit(workspace_.keep_out, kin, q_now, q, {}))
+    refuse("moveJoints: " + *hit);
   const double v = std::min(joint_speed_deg_s, options_.speed_limits.max_joint_deg_s) * kDeg;
   const double a = options_.joint_acceleration_deg_s2 * kDeg;
   const std::vector<double> target(q.data(), q.data() + q.size());
@@ -671,6 +675,8 @@ void UrRobot::moveLinear(const Pose& T_base_flange, double speed_mm_s) {
   const RobotStatus now = status();
   const ReachResult reach = checkReach(kin, T_base_flange, now.joints, workspace_);
   if (!reach.reachable) refuse("moveLinear: " + reach.message);
+  if (auto hit = linearPathKeepOutHit(workspace_.keep_out, now.T_base_flange, T_base_flange, {}))
+    refuse("moveLinear: " + *hit);
   const double v = std::min(speed_mm_s, options_.speed_limits.max_linear_mm_s) / 1000;
   const double a = options_.linear_acceleration_mm_s2 / 1000;
   {

@@ -174,10 +174,44 @@ bool predictBoardVisible(const BoardImageModel& m, const Pose& T_base_flange, do
   return true;
 }
 
+std::vector<Eigen::Vector3d> boardPointsOnFlange(const BoardImageModel& m) {
+  std::vector<Eigen::Vector3d> out;
+  if (m.outline_base.size() != 8) return out;
+  const Pose to_flange = m.T_base_flange_start.inverse();
+  // Outline points 0, 2, 4, 6 are the corners (boardOutline): a bilinear grid over that quad,
+  // grown by 10 % of its size on every side, since the printed plate's white margin is not
+  // known and the outline is an estimate (a test saw a 0.7 mm contact without it).
+  const Eigen::Vector3d c00 = to_flange * m.outline_base[0], c10 = to_flange * m.outline_base[2];
+  const Eigen::Vector3d c11 = to_flange * m.outline_base[4], c01 = to_flange * m.outline_base[6];
+  constexpr int kGrid = 5;
+  constexpr double kGrow = 0.10;
+  const Eigen::Vector3d centre = to_flange * m.centre_base;
+  const Eigen::Vector3d view = to_flange.linear() * m.view_dir;
+  for (int i = 0; i < kGrid; ++i)
+    for (int j = 0; j < kGrid; ++j) {
+      const double u = -kGrow + (1 + 2 * kGrow) * i / (kGrid - 1);
+      const double v = -kGrow + (1 + 2 * kGrow) * j / (kGrid - 1);
+      const Eigen::Vector3d p =
+          (1 - u) * (1 - v) * c00 + u * (1 - v) * c10 + u * v * c11 + (1 - u) * v * c01;
+      // The outline assumes the board square-on to the camera at the start; an operator's start
+      // may be tilted (a cell test's 10-20 deg put a planned view 1.6 mm into the table). Each
+      // point also stands where a tilt of up to 17 deg either way would put it along the view.
+      const double r = (p - centre).norm();
+      out.push_back(p);
+      out.push_back(p + 0.3 * r * view);
+      out.push_back(p - 0.3 * r * view);
+    }
+  return out;
+}
+
 std::vector<PlannedView> planCameraViews(const BoardImageModel& m, const DhRobot& robot,
                                          const WorkspaceBox& workspace,
                                          const Eigen::VectorXd& start_joints,
-                                         const ViewPlanOptions& o) {
+                                         const ViewPlanOptions& o, ViewPlanRefusals* refusals) {
+  requireKeepOutDeclared(workspace.keep_out, "robot view plan");
+  ViewPlanRefusals local;
+  ViewPlanRefusals& refused = refusals ? *refusals : local;
+  const std::vector<Eigen::Vector3d> board_points = boardPointsOnFlange(m);
   std::vector<PlannedView> out;
   const Pose& T0 = m.T_base_flange_start;
   const Eigen::Vector3d r_flange = m.centre_flange;
@@ -220,10 +254,18 @@ std::vector<PlannedView> planCameraViews(const BoardImageModel& m, const DhRobot
             T.linear() = R * T0.linear();
             T.translation() = centre - T.linear() * r_flange;
             if (!predictBoardVisible(m, T, margin)) continue;
-            const ReachResult reach = checkReach(robot, T, start_joints, workspace);
-            if (!reach.reachable) continue;
-            if ((reach.joints - start_joints).cwiseAbs().maxCoeff() > o.max_joint_change_deg * kDeg)
+            // (The keep-out test is cheap, the inverse kinematics is not: keep-out first.)
+            if (auto hit = keepOutHit(workspace.keep_out, T, board_points, "the board")) {
+              ++refused.keep_out;
+              refused.last_keep_out = *hit;
               continue;
+            }
+            const ReachResult reach = checkReach(robot, T, start_joints, workspace);
+            if (!reach.reachable || (reach.joints - start_joints).cwiseAbs().maxCoeff() >
+                                        o.max_joint_change_deg * kDeg) {
+              ++refused.unreachable;
+              continue;
+            }
             PlannedView v;
             v.T_base_flange = T;
             v.joints = reach.joints;
@@ -256,8 +298,15 @@ std::vector<PlannedView> planCameraViews(const BoardImageModel& m, const DhRobot
         best = k;
       }
     }
-    at = out[best].joints;
-    ordered.push_back(out[best]);
+    // The way there must be clear too: a view reached only through the table is dropped.
+    if (auto hit = jointPathKeepOutHit(workspace.keep_out, robot, at, out[best].joints,
+                                       board_points, "the board")) {
+      ++refused.keep_out;
+      refused.last_keep_out = "on the way: " + *hit;
+    } else {
+      at = out[best].joints;
+      ordered.push_back(out[best]);
+    }
     out.erase(out.begin() + static_cast<std::ptrdiff_t>(best));
   }
   return ordered;

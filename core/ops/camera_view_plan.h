@@ -70,13 +70,29 @@ struct PlannedView {
   Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();  // predicted board centre
 };
 
-// Plans up to options.views views (fewer when not enough candidates are visible and
-// reachable; the caller reports how many), in the order to visit them (nearest in joint space
-// next). `start_joints` seeds the IK.
+// Candidates the planner turned down, and why (for the user when fewer views come out).
+struct ViewPlanRefusals {
+  int unreachable = 0;        // joint limits, workspace box, joint change
+  int keep_out = 0;           // the board or flange in a keep-out volume, at the view or on the way
+  std::string last_keep_out;  // the last such reason, for the message
+};
+
+// Plans up to options.views views (fewer when not enough candidates are visible, reachable and
+// clear of the keep-out volumes; the caller reports how many), in the order to visit them
+// (nearest in joint space next). `start_joints` seeds the IK. Every view and the joint move to it
+// from the previous one (from the start for the first) keeps the board's printed area and the
+// flange out of `workspace.keep_out`; throws std::runtime_error when no keep-out is declared.
 std::vector<PlannedView> planCameraViews(const BoardImageModel& model, const DhRobot& robot,
                                          const WorkspaceBox& workspace,
                                          const Eigen::VectorXd& start_joints,
-                                         const ViewPlanOptions& options = {});
+                                         const ViewPlanOptions& options = {},
+                                         ViewPlanRefusals* refusals = nullptr);
+
+// The board's printed area as the model saw it at the start (outline and an interior grid),
+// grown by 10 % on every side for the plate's unknown white margin, and each point also where a
+// start tilted up to 17 deg either way would put it along the view (the outline assumes a
+// square-on start), in the flange frame: what the keep-out checks carry.
+std::vector<Eigen::Vector3d> boardPointsOnFlange(const BoardImageModel& model);
 
 // True when the model predicts the whole board outline inside the image with `margin_px` to
 // spare, seen from its front, after the flange moved from the start pose to `T_base_flange`.

@@ -51,14 +51,13 @@ void HandEyePlanCaptureOptions::check() const {
   motion.check();
 }
 
-PlanCaptureResult capturePlannedCameraViews(const CaptureDevices& d, const fs::path& session,
-                                            const CameraPlanCaptureOptions& o,
-                                            const Progress& progress) {
+CameraViewPlanFromHere planCameraViewsFromHere(const CaptureDevices& d, cv::Size image,
+                                               const CameraPlanCaptureOptions& o,
+                                               const Progress& progress) {
   o.check();
   devices::Robot& robot = requireRobot(d, "capture camera");
   const BoardSpec board = BoardSpec::parse(o.board_spec);
-  const SessionInfo info = openCaptureSession(session, d, o.board_spec);
-  const cv::Size image(info.image_width, info.image_height);
+  requireKeepOutDeclared(robot.workspace().keep_out, "capture camera");
   const devices::RobotStatus start = robot.status();
   reportProgress(progress, 0.0, "probing: the board where it is now");
   const std::vector<cv::Point2f> start_corners = cornersNow(d, board, o.motion);
@@ -77,13 +76,31 @@ PlanCaptureResult capturePlannedCameraViews(const CaptureDevices& d, const fs::p
   }
   moveOrThrow(robot, MotionCommand::toJoints(start.joints, o.joint_speed_deg_s), o.motion,
               progress);
-  const BoardImageModel model =
-      fitBoardImageModel(board, image, start.T_base_flange, start_corners, o.probes, probe_corners);
+  CameraViewPlanFromHere out{
+      fitBoardImageModel(board, image, start.T_base_flange, start_corners, o.probes, probe_corners),
+      {},
+      {},
+      start.joints};
   ViewPlanOptions plan_options = o.plan;
   plan_options.views = o.views;
-  const std::vector<PlannedView> plan =
-      planCameraViews(model, robot.kinematics(), robot.workspace(), start.joints, plan_options);
+  out.plan = planCameraViews(out.model, robot.kinematics(), robot.workspace(), start.joints,
+                             plan_options, &out.refusals);
+  return out;
+}
+
+PlanCaptureResult capturePlannedCameraViews(const CaptureDevices& d, const fs::path& session,
+                                            const CameraPlanCaptureOptions& o,
+                                            const Progress& progress) {
+  o.check();
+  devices::Robot& robot = requireRobot(d, "capture camera");
+  requireKeepOutDeclared(robot.workspace().keep_out, "capture camera");
+  const SessionInfo info = openCaptureSession(session, d, o.board_spec);
+  const CameraViewPlanFromHere planned =
+      planCameraViewsFromHere(d, cv::Size(info.image_width, info.image_height), o, progress);
+  const std::vector<PlannedView>& plan = planned.plan;
   PlanCaptureResult r;
+  r.keep_out_refused = planned.refusals.keep_out;
+  r.last_keep_out = planned.refusals.last_keep_out;
   r.planned = static_cast<int>(plan.size());
   for (size_t i = 0; i < plan.size(); ++i) {
     const std::string station =
@@ -111,6 +128,7 @@ PlanCaptureResult capturePlannedHandEyePoses(const CaptureDevices& d, const fs::
   devices::Robot& robot = requireRobot(d, "capture handeye");
   const BoardSpec board = BoardSpec::parse(o.board_spec);
   openCaptureSession(session, d, o.board_spec);
+  requireKeepOutDeclared(robot.workspace().keep_out, "capture handeye");
   const devices::RobotStatus centre = robot.status();
   HandEyePlanInput in;
   in.kinematics = &robot.kinematics();
@@ -143,6 +161,8 @@ PlanCaptureResult capturePlannedHandEyePoses(const CaptureDevices& d, const fs::
   // Probe stations first (where the board sits on the flange is not known yet) ...
   const HandEyePlan probes = planHandEyePoses(in, plan_options);
   r.planned = static_cast<int>(probes.poses.size()) + probes.deferred;
+  r.keep_out_refused = probes.keep_out;
+  r.last_keep_out = probes.last_keep_out;
   if (!visit(probes.poses, 0, r.planned) || probes.deferred == 0) return r;
   // ... then the rest from the estimate those captures give.
   const HandEyeChecks checks =
@@ -161,6 +181,8 @@ PlanCaptureResult capturePlannedHandEyePoses(const CaptureDevices& d, const fs::
   rest.seed = plan_options.seed + 1;
   const HandEyePlan plan = planHandEyePoses(in, rest);
   r.planned = static_cast<int>(probes.poses.size() + plan.poses.size());
+  r.keep_out_refused += plan.keep_out;
+  if (!plan.last_keep_out.empty()) r.last_keep_out = plan.last_keep_out;
   visit(plan.poses, static_cast<int>(probes.poses.size()), r.planned);
   reportProgress(progress, 1.0, std::to_string(r.captured.size()) + " poses captured");
   return r;

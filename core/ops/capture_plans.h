@@ -3,7 +3,8 @@
 // (`stria capture camera|handeye`) and any script: the robot is moved through the motion
 // executor to each planned station and the image and pose are taken there (ops/capture.h).
 // The robot must start with the board in full view of the camera (jogged there, or the virtual
-// rig's presentation pose).
+// rig's presentation pose), and its keep-out volumes must be declared (keep_out.h): checked
+// before the first probe moves.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,6 +23,8 @@ struct PlanCaptureResult {
   int planned = 0;
   std::vector<std::string> captured;  // capture names (view_003, pose_007)
   std::vector<std::string> skipped;   // "view 4 of 12: <why>"
+  int keep_out_refused = 0;           // candidates the planner turned down near a keep-out
+  std::string last_keep_out;          // why, for the last of them
 };
 
 struct CameraPlanCaptureOptions {
@@ -33,6 +36,19 @@ struct CameraPlanCaptureOptions {
   MotionOptions motion;
   void check() const;  // std::invalid_argument naming the option
 };
+// The probing and the plan, without visiting: six small probe moves from the current pose
+// and back, the board image model from their detections, and the views planned from it (in
+// visiting order, from `start_joints`). Throws as capturePlannedCameraViews does.
+struct CameraViewPlanFromHere {
+  BoardImageModel model;
+  std::vector<PlannedView> plan;
+  ViewPlanRefusals refusals;
+  Eigen::VectorXd start_joints;
+};
+CameraViewPlanFromHere planCameraViewsFromHere(const CaptureDevices& devices, cv::Size image_size,
+                                               const CameraPlanCaptureOptions& options,
+                                               const Progress& progress = {});
+
 // Probes how the board moves in the image (six small moves from the current pose), plans
 // `views` views that cover the image with tilted boards (camera_view_plan.h), visits them and
 // captures camera/view_NNN.png + .yaml at each. Throws std::runtime_error when the board is not

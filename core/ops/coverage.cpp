@@ -6,9 +6,9 @@
 namespace stria::ops {
 
 ViewParameters viewParameters(const std::vector<cv::Point2f>& corners, const BoardSpec& board,
-                              cv::Size image_size) {
+                              cv::Size image_size, const std::vector<int>& ids) {
   // A coverage of one view has min == max for every parameter: those are the view's values.
-  const Coverage c = computeCoverage({{"view", corners}}, board, image_size);
+  const Coverage c = computeCoverage({{"view", corners, ids}}, board, image_size);
   return {c.x.min, c.y.min, c.size.min, c.skew.min};
 }
 
@@ -38,6 +38,25 @@ CaptureCoverage captureCoverage(const std::vector<std::vector<cv::Point2f>>& vie
   for (const auto& corners : views)
     if (static_cast<int>(corners.size()) == board.pointCount() && board.pointCount() > 0)
       observations.push_back({"view " + std::to_string(observations.size()), corners});
+  out.views = static_cast<int>(observations.size());
+  if (observations.empty()) {
+    out.coverage.cell_counts.assign(kCoverageCols * kCoverageRows, 0);
+    return out;
+  }
+  out.coverage = computeCoverage(observations, board, image_size);
+  return out;
+}
+
+CaptureCoverage coverageOfViews(const std::vector<ViewObservation>& views, const BoardSpec& board,
+                                cv::Size image_size) {
+  CaptureCoverage out;
+  std::vector<ViewObservation> observations;
+  for (const ViewObservation& v : views) {
+    const bool whole =
+        v.ids.empty() && static_cast<int>(v.image_points.size()) == board.pointCount();
+    const bool partial = !v.ids.empty() && v.ids.size() == v.image_points.size();
+    if (board.pointCount() > 0 && (whole || partial)) observations.push_back(v);
+  }
   out.views = static_cast<int>(observations.size());
   if (observations.empty()) {
     out.coverage.cell_counts.assign(kCoverageCols * kCoverageRows, 0);

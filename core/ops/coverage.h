@@ -17,10 +17,11 @@ struct ViewParameters {
   double x = 0, y = 0, size = 0, skew = 0;
 };
 
-// The parameters of one detection (board.pointCount() corners in objectPoints() order).
-// Throws std::invalid_argument for a wrong point count or image size.
+// The parameters of one detection: board.pointCount() corners in objectPoints() order, or with
+// `ids` the corners a partial view found (ChArUco; Detection::ids). Throws
+// std::invalid_argument for a wrong point count or image size.
 ViewParameters viewParameters(const std::vector<cv::Point2f>& corners, const BoardSpec& board,
-                              cv::Size image_size);
+                              cv::Size image_size, const std::vector<int>& ids = {});
 
 // Sum of the absolute differences of the four parameters (ROS's sample distance).
 double parameterDistance(const ViewParameters& a, const ViewParameters& b);
@@ -44,5 +45,9 @@ struct CaptureCoverage {
 // board (not detected) are skipped; no views gives zero ranges and empty cells.
 CaptureCoverage captureCoverage(const std::vector<std::vector<cv::Point2f>>& views,
                                 const BoardSpec& board, cv::Size image_size);
+// The same for views that may show part of the board (each with its ids, or all points in
+// order): partial ChArUco views fill the meter too. Views with no points are skipped.
+CaptureCoverage coverageOfViews(const std::vector<ViewObservation>& views, const BoardSpec& board,
+                                cv::Size image_size);
 
 }  // namespace stria::ops

@@ -36,15 +36,50 @@ Eigen::Vector3d spiralAxis(int k, int n) {
   return Eigen::Vector3d(r * std::cos(k * golden), r * std::sin(k * golden), z);
 }
 
-// Visits the poses nearest-first in joint space, from the centre joints.
-void orderByTravel(std::vector<PlannedPose>& poses, Eigen::VectorXd from) {
-  for (size_t i = 0; i < poses.size(); ++i) {
-    size_t best = i;
-    for (size_t j = i; j < poses.size(); ++j)
+// Visits the poses nearest-first in joint space, from the centre joints; drops a pose whose
+// move from the previous one would enter a keep-out volume.
+void orderByTravel(std::vector<PlannedPose>& poses, Eigen::VectorXd from, const DhRobot& robot,
+                   const KeepOut& keep_out, const std::vector<Eigen::Vector3d>& carried,
+                   HandEyePlan& plan) {
+  std::vector<PlannedPose> ordered;
+  while (!poses.empty()) {
+    size_t best = 0;
+    for (size_t j = 0; j < poses.size(); ++j)
       if ((poses[j].joints - from).norm() < (poses[best].joints - from).norm()) best = j;
-    std::swap(poses[i], poses[best]);
-    from = poses[i].joints;
+    if (auto hit = jointPathKeepOutHit(keep_out, robot, from, poses[best].joints, carried,
+                                       "the carried part")) {
+      ++plan.keep_out;
+      plan.last_keep_out = "on the way: " + *hit;
+    } else {
+      from = poses[best].joints;
+      ordered.push_back(poses[best]);
+    }
+    poses.erase(poses.begin() + static_cast<std::ptrdiff_t>(best));
   }
+  poses = std::move(ordered);
+}
+
+// What the flange carries, as far as the estimate tells: the board's printed area (eye-to-hand:
+// Y is the board on the flange) or the camera and a straight bracket to it (eye-in-hand: X is
+// the camera on the flange), plus what the caller gave.
+std::vector<Eigen::Vector3d> carriedPoints(const HandEyePlanInput& in) {
+  std::vector<Eigen::Vector3d> out = in.carried_flange;
+  if (!in.estimate) return out;
+  if (in.estimate->setup == handeye::Setup::EyeToHand) {
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const auto& p : in.board.objectPoints()) {
+      x0 = std::min(x0, double(p.x)), x1 = std::max(x1, double(p.x));
+      y0 = std::min(y0, double(p.y)), y1 = std::max(y1, double(p.y));
+    }
+    // The outer squares and a white margin beyond the points, as printed boards have.
+    const double s = 1.6 * in.board.spacing_mm;
+    for (const auto& p : rectanglePoints(in.estimate->Y, x0 - s, y0 - s, x1 + s, y1 + s))
+      out.push_back(p);
+  } else {
+    const Eigen::Vector3d camera = in.estimate->X.translation();
+    for (int i = 1; i <= 4; ++i) out.push_back(camera * (i / 4.0));
+  }
+  return out;
 }
 
 }  // namespace
@@ -96,10 +131,22 @@ HandEyePlan planHandEyePoses(const HandEyePlanInput& in, const HandEyePlanOption
   if (!in.kinematics) throw std::invalid_argument("hand-eye plan: no robot kinematics");
   if (in.centre_joints.size() != in.kinematics->dof())
     throw std::invalid_argument("hand-eye plan: the centre joints do not match the robot");
+  requireKeepOutDeclared(in.workspace.keep_out, "hand-eye plan");
   HandEyePlan plan;
   const Pose& B0 = in.T_base_centre;
+  const std::vector<Eigen::Vector3d> carried = carriedPoints(in);
   auto reach = [&](const Pose& T) {
-    return checkReach(*in.kinematics, T, in.centre_joints, in.workspace);
+    // The keep-out test first: it is cheap, the inverse kinematics is not.
+    if (auto hit = keepOutHit(in.workspace.keep_out, T, carried, "the carried part")) {
+      ++plan.keep_out;
+      plan.last_keep_out = *hit;
+      ReachResult r;
+      r.message = *hit;
+      return r;
+    }
+    ReachResult r = checkReach(*in.kinematics, T, in.centre_joints, in.workspace);
+    if (!r.reachable) ++plan.unreachable;
+    return r;
   };
 
   if (!in.estimate) {
@@ -117,8 +164,11 @@ HandEyePlan planHandEyePoses(const HandEyePlanInput& in, const HandEyePlanOption
         const double angle = sign * o.min_rotation_deg * kDeg;
         const Pose T = turnAbout(B0, Eigen::AngleAxisd(angle, a).matrix(), pivot, {0, 0, 0});
         const ReachResult r = reach(T);
-        if (!r.reachable) {
-          ++plan.unreachable;
+        if (!r.reachable) continue;
+        if (auto hit = jointPathKeepOutHit(in.workspace.keep_out, *in.kinematics,
+                                           plan.poses.back().joints, r.joints, carried)) {
+          ++plan.keep_out;
+          plan.last_keep_out = "on the way: " + *hit;
           continue;
         }
         plan.poses.push_back({T, r.joints, o.min_rotation_deg, sign * a, true});
@@ -158,15 +208,12 @@ HandEyePlan planHandEyePoses(const HandEyePlanInput& in, const HandEyePlanOption
         continue;
       }
       const ReachResult r = reach(T);
-      if (!r.reachable) {
-        ++plan.unreachable;
-        continue;
-      }
+      if (!r.reachable) continue;
       plan.poses.push_back({T, r.joints, angle_deg, sign * axis, false});
       found = true;
     }
   }
-  orderByTravel(plan.poses, in.centre_joints);
+  orderByTravel(plan.poses, in.centre_joints, *in.kinematics, in.workspace.keep_out, carried, plan);
   return plan;
 }
 

@@ -10,7 +10,7 @@
 // and two 8-deg turns about the flange's own axes, small enough to keep the board in view); the
 // rest is planned from the estimate once those are captured (`deferred`). With an estimate every
 // pose is also checked to keep the whole board in the image. Every pose is checked with
-// checkReach (joint limits, workspace box) before it is offered.
+// checkReach (joint limits, workspace box) and against the keep-out volumes before it is offered.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -61,15 +61,24 @@ struct HandEyePlanInput {
   // Eye-in-hand probes turn about the point this far along the flange z (about where the camera
   // looks); 0: about the flange origin.
   double probe_pivot_mm = 0;
+  // Points of what the flange carries that the caller knows (flange frame), kept out of
+  // workspace.keep_out with the flange. With an estimate the planner adds the board (eye-to-hand)
+  // or the camera and its bracket (eye-in-hand) itself.
+  std::vector<Eigen::Vector3d> carried_flange;
 };
 
 struct HandEyePlan {
   std::vector<PlannedPose> poses;
   int deferred = 0;                      // poses still to plan once the probes are captured
   int unreachable = 0, out_of_view = 0;  // candidates refused while planning
+  int keep_out = 0;           // candidates (or the moves to them) entering a keep-out volume
+  std::string last_keep_out;  // why, for the last of them
 };
 
-// Throws std::invalid_argument for bad options or input (no kinematics, joint count).
+// Throws std::invalid_argument for bad options or input (no kinematics, joint count), and
+// std::runtime_error when the robot's keep-out volumes are not declared (keep_out.h). Every
+// pose, and the joint move to it from the previous one in visiting order, keeps the flange and
+// the carried points out of the keep-out volumes.
 HandEyePlan planHandEyePoses(const HandEyePlanInput& input, const HandEyePlanOptions& options);
 
 // The board pose the camera would measure at `T_base_flange` under `estimate`.

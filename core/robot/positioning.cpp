@@ -92,6 +92,10 @@ ReachResult checkReach(const DhRobot& robot, const Pose& T_base_flange,
     r.message = buf;
     return r;
   }
+  if (auto hit = keepOutHit(box.keep_out, T_base_flange, {})) {
+    r.message = *hit;
+    return r;
+  }
   const auto q = robot.inverse(T_base_flange, current, 1e-6, 1e-8);
   if (!q) {
     char buf[200];

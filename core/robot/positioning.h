@@ -12,6 +12,7 @@
 #include "core/geometry/rotation.h"
 #include "core/geometry/transform.h"
 #include "core/robot/dh_robot.h"
+#include "core/robot/keep_out.h"
 
 namespace stria {
 
@@ -38,9 +39,11 @@ struct ReachResult {
   std::string message;     // why not, when not reachable
 };
 // Nominal inverse kinematics within the joint limits, nearest to `current`; also refuses poses
-// whose flange lies outside an optional workspace box (base frame, mm).
+// whose flange lies outside an optional workspace box (base frame, mm) or inside a keep-out
+// volume (keep_out.h; what the flange carries is checked by the planners, which know it).
 struct WorkspaceBox {
   Eigen::Vector3d min = Eigen::Vector3d::Constant(-1e9), max = Eigen::Vector3d::Constant(1e9);
+  KeepOut keep_out;
 };
 ReachResult checkReach(const DhRobot& robot, const Pose& T_base_flange,
                        const Eigen::VectorXd& current, const WorkspaceBox& box = {});

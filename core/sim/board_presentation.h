@@ -22,9 +22,12 @@ struct BoardPresentation {
 BoardPresentation galvoBoardPresentation(int k);
 
 // The virtual cell's square-on joints at the distance, tilted about the flange with the robot's
-// own kinematics (seeded at the square-on joints). nullopt when the robot cannot reach it.
+// own kinematics (seeded at the square-on joints), as an operator presents it: the board 15 mm
+// clear of the table and the prism there and 5 mm on the joint move from where the robot is
+// (else the tilt the other way or halved, or a little nearer the camera). nullopt when the robot
+// cannot reach it.
 std::optional<Eigen::VectorXd> presentationJoints(const sim::VirtualCell& cell,
-                                                  const devices::Robot& robot,
+                                                  devices::Robot& robot,
                                                   const BoardPresentation& presentation);
 
 }  // namespace stria::sim

@@ -11,6 +11,7 @@
 #include "core/devices/host_clock.h"
 #include "core/sim/galvo_sim.h"
 #include "core/sim/renderer.h"
+#include "core/sim/rig_collision.h"
 #include "core/sim/robot_sim.h"
 #include "core/sim/scene.h"
 #include "core/sim/view_plan.h"
@@ -265,7 +266,11 @@ class VirtualCell::VirtualLaser : public Laser {
 
 class VirtualCell::VirtualRobot : public Robot {
  public:
-  explicit VirtualRobot(std::shared_ptr<State> s) : s_(std::move(s)) {}
+  // The cell's objects are its declared keep-out volumes, as a user of this cell would declare
+  // them; a devices file may replace them (setWorkspace).
+  explicit VirtualRobot(std::shared_ptr<State> s) : s_(std::move(s)) {
+    workspace_.keep_out = rigKeepOut(s_->rig);
+  }
   std::string description() const override {
     return "virtual rig '" + s_->rig.name + "' robot (" + std::to_string(kinematics().dof()) +
            " axes)";
@@ -302,6 +307,11 @@ class VirtualCell::VirtualRobot : public Robot {
     const Eigen::Vector3d p = nominal.forward(q).translation();
     if ((p.array() < workspace_.min.array()).any() || (p.array() > workspace_.max.array()).any())
       refuse("moveJoints: flange target outside the workspace box");
+    const auto [q_now, T_now] = s_->currentTrue();
+    (void)T_now;
+    if (auto hit = jointPathKeepOutHit(workspace_.keep_out, nominal, q_now, q, {}))
+      refuse("moveJoints: " + *hit);
+    refuseCollision("moveJoints", q_now, q);
     start(q, joint_speed_deg_s, limits_.max_linear_mm_s);
   }
   void moveLinear(const Pose& T_base_flange, double speed_mm_s) override {
@@ -311,6 +321,11 @@ class VirtualCell::VirtualRobot : public Robot {
     (void)T;
     const ReachResult reach = checkReach(s_->rig.robot.nominal, T_base_flange, q_now, workspace_);
     if (!reach.reachable) refuse("moveLinear: " + reach.message);
+    if (auto hit = linearPathKeepOutHit(workspace_.keep_out, s_->rig.robot.nominal.forward(q_now),
+                                        T_base_flange, {}))
+      refuse("moveLinear: " + *hit);
+    // The simulated arm moves its joints along a line (start()), so that is the path checked.
+    refuseCollision("moveLinear", q_now, reach.joints);
     start(reach.joints, limits_.max_joint_deg_s, speed_mm_s);
   }
   void stop() override {
@@ -328,6 +343,18 @@ class VirtualCell::VirtualRobot : public Robot {
   void count() {  // caller holds the mutex
     ++s_->moves_total;
     if (!MotionScope::active()) ++s_->moves_unscoped;
+  }
+  // The board or the flange would hit the rig's table or prism on the way (true kinematics):
+  // refused as a protective stop before anything moves. Caller holds the mutex.
+  void refuseCollision(const std::string& what, const Eigen::VectorXd& q0,
+                       const Eigen::VectorXd& q1) {
+    const DhRobot& truth = s_->rig.robot.truth;
+    const double dq = (q1 - q0).cwiseAbs().maxCoeff() * 180 / M_PI;
+    const int n = std::max(2, static_cast<int>(std::ceil(dq)));
+    if (rigCollision(s_->rig, truth.forward(q0))) return;  // already in contact: may back out
+    for (int i = 1; i <= n; ++i)
+      if (auto hit = rigCollision(s_->rig, truth.forward(q0 + (q1 - q0) * (double(i) / n))))
+        refuse(what + ": protective stop, collision: " + *hit);
   }
   [[noreturn]] void refuse(const std::string& why) {
     s_->robot_error = why;
@@ -413,6 +440,20 @@ std::optional<Eigen::VectorXd> VirtualCell::boardPresentationJoints(double dista
     if (auto q = rig.robot.nominal.inverse(T_base_flange, seed)) return q;
   }
   return std::nullopt;
+}
+
+bool VirtualCell::boardClearAt(const Eigen::VectorXd& q, double margin_mm) const {
+  const Rig& rig = state_->rig;
+  const Pose T = rig.robot.truth.forward(q);
+  for (const Eigen::Vector3d& d :
+       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, -margin_mm),
+        Eigen::Vector3d(margin_mm, 0, 0), Eigen::Vector3d(-margin_mm, 0, 0),
+        Eigen::Vector3d(0, margin_mm, 0), Eigen::Vector3d(0, -margin_mm, 0)}) {
+    Pose moved = T;
+    moved.translation() += d;
+    if (rigCollision(rig, moved)) return false;
+  }
+  return true;
 }
 
 std::optional<Eigen::VectorXd> VirtualCell::parkJoints() const {

@@ -48,6 +48,10 @@ class VirtualCell : public devices::VirtualDevices {
   // These use the simulator's truth, so they are only for driving the virtual cell (GUI actions,
   // tests, the screenshot tour), never for estimation. nullopt when no such pose is reachable.
   std::optional<Eigen::VectorXd> boardPresentationJoints(double distance_mm = 750) const;
+  // True when the true board and flange at nominal joints `q` stay `margin_mm` clear of the
+  // cell's objects (checked with the board lowered and shifted sideways by the margin): the
+  // operator's presentations keep that much room.
+  bool boardClearAt(const Eigen::VectorXd& q, double margin_mm) const;
   std::optional<Eigen::VectorXd> parkJoints() const;
 
   // Robot commands that did not come through the motion executor (ops/motion.h): a test of the

@@ -52,6 +52,17 @@ class VirtualCellProcess {
     // The cell renders every camera frame on the same 2 cores as the test: allow the RTDE
     // stream a longer pause than the 1 s default before the link counts as lost.
     c.ur.data_timeout_s = 5;
+    // The cell's table and prism, declared as a cell engineer declares theirs.
+    c.ur.workspace.keep_out.declared = true;
+    for (const auto& b : endpoints_.at("keep_out")) {
+      KeepOutBox box;
+      box.name = b.at("name");
+      for (int k = 0; k < 3; ++k) {
+        box.min[k] = b.at("min")[k];
+        box.max[k] = b.at("max")[k];
+      }
+      c.ur.workspace.keep_out.boxes.push_back(box);
+    }
     c.robot = "ur://" + endpoints_["robot_host"].get<std::string>() + ":" +
               std::to_string(endpoints_["rtde_port"].get<int>()) + ":" +
               std::to_string(endpoints_["secondary_port"].get<int>());
@@ -153,14 +164,15 @@ TEST(VirtualCellProcess, CaptureCameraFromTheCliThroughTheCellCalibrates) {
   devices::writeDeviceConfig(tmp / "cell.yaml", cell.config());
   {
     // The operator jogs the arm until the camera sees the board (the plan starts from there),
-    // well above the prism: the view plan knows the arm's workspace, not what stands on the
-    // table (from a start at 650-880 mm one planned view pushed the board into the prism).
+    // low over the table: from a start at 650-880 mm, before the keep-out volumes, one planned
+    // view pushed the board into the prism. The devices file declares the table and the prism,
+    // and the cell stops any move that would hit them, so a collision ends the run here.
     const sim::Rig rig = sim::builtinPaperRig();
     devices::DeviceSet real(cell.config(), sim::virtualRigFactory(rig));
     sim::BoardViewPlanOptions views;
     views.views = 1;
-    views.min_distance_mm = 600;
-    views.max_distance_mm = 680;
+    views.min_distance_mm = 650;
+    views.max_distance_mm = 880;
     views.min_tilt_deg = 10;
     views.max_tilt_deg = 20;
     views.seed = 5;
@@ -174,12 +186,17 @@ TEST(VirtualCellProcess, CaptureCameraFromTheCliThroughTheCellCalibrates) {
                          " --session " + s + " --board chessboard:11x8:25 --plan 12 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j.at("captured").size(), 12u) << r.out;
+  // From this low, tilted start the keep-out leaves fewer than the 12 asked (10 when measured),
+  // and none of them touches the table or the prism on the way.
+  const size_t captured = j.at("captured").size();
+  EXPECT_GE(captured, 8u) << r.out;
+  EXPECT_EQ(captured, j.at("planned").get<size_t>()) << r.out;
+  EXPECT_TRUE(j.at("skipped").empty()) << r.out;
   r = runStria("calibrate camera --board chessboard:11x8:25 --images '" + s +
                "/camera/*.png' --out " + (tmp / "calib.yaml").string() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j.at("views_used").get<int>(), 12) << j.at("views_rejected").dump();
+  EXPECT_EQ(j.at("views_used").get<size_t>(), captured) << j.at("views_rejected").dump();
   EXPECT_LT(j.at("rms_px").get<double>(), 0.1);
   EXPECT_NEAR(j.at("fx").get<double>(), 2268.5, 0.005 * 2268.5);  // the paper rig's camera
   EXPECT_EQ(cell.process().stop(), 0);

@@ -15,6 +15,7 @@
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -298,8 +299,19 @@ TEST(DeviceSettings, DevicesFileSavesAndLoadsTheForm) {
   model->setCurrentIndex(model->findData("ur10e"));
   dialog.findChild<QDoubleSpinBox*>("maxLinear")->setValue(120);
   dialog.findChild<QDoubleSpinBox*>("maxJoint")->setValue(15);
+  // The keep-out volumes: a bad line is refused naming it, then two boxes.
+  dialog.findChild<QCheckBox*>("keepOutDeclared")->setChecked(true);
+  dialog.findChild<QPlainTextEdit*>("keepOut")->setPlainText("table:0,-600,-100,1500,600");
+  EXPECT_THROW(dialog.config(), std::invalid_argument);
+  EXPECT_FALSE(Fixture::pressOk(dialog));
+  EXPECT_NE(dialog.statusText().indexOf("table:0,-600,-100,1500,600"), -1)
+      << dialog.statusText().toStdString();
+  dialog.findChild<QPlainTextEdit*>("keepOut")->setPlainText(
+      "table:0,-600,-100,1500,600,0\n\nstand:1400,-100,0,1600,100,1800\n");
+  dialog.findChild<QDoubleSpinBox*>("keepOutClearance")->setValue(25);
   const devices::DeviceConfig saved = dialog.config();
   ASSERT_EQ(saved.robot_model, "ur10e");
+  ASSERT_EQ(saved.ur.workspace.keep_out.boxes.size(), 2u);
   const QString file = QString::fromStdString((f.dir / "cell.yaml").string());
   ASSERT_TRUE(dialog.saveDevicesFile(file)) << dialog.statusText().toStdString();
   EXPECT_NE(dialog.statusText().indexOf(file), -1) << dialog.statusText().toStdString();
@@ -311,6 +323,11 @@ TEST(DeviceSettings, DevicesFileSavesAndLoadsTheForm) {
   EXPECT_EQ(read.robot_model, "ur10e");
   EXPECT_DOUBLE_EQ(read.ur.speed_limits.max_linear_mm_s, 120);
   EXPECT_DOUBLE_EQ(read.ur.speed_limits.max_joint_deg_s, 15);
+  EXPECT_TRUE(read.ur.workspace.keep_out.declared);
+  ASSERT_EQ(read.ur.workspace.keep_out.boxes.size(), 2u);
+  EXPECT_EQ(read.ur.workspace.keep_out.boxes[1].name, "stand");
+  EXPECT_DOUBLE_EQ(read.ur.workspace.keep_out.boxes[1].max.z(), 1800);
+  EXPECT_DOUBLE_EQ(read.ur.workspace.keep_out.clearance_mm, 25);
 
   DeviceSettingsDialog other(f.workbench);  // shows the virtual rig in use
   ASSERT_EQ(other.config().camera, "virtual");
@@ -322,6 +339,9 @@ TEST(DeviceSettings, DevicesFileSavesAndLoadsTheForm) {
   EXPECT_EQ(loaded.robot_model, saved.robot_model);
   EXPECT_DOUBLE_EQ(loaded.ur.speed_limits.max_linear_mm_s, 120);
   EXPECT_DOUBLE_EQ(loaded.ur.speed_limits.max_joint_deg_s, 15);
+  EXPECT_TRUE(loaded.ur.workspace.keep_out.declared);
+  EXPECT_EQ(loaded.ur.workspace.keep_out.boxes.size(), 2u);
+  EXPECT_TRUE(other.findChild<QCheckBox*>("keepOutDeclared")->isChecked());
   EXPECT_EQ(other.findChild<QComboBox*>("cameraBackend")->currentData().toString(), "folder");
   EXPECT_EQ(other.findChild<QLineEdit*>("cameraFolder")->text(), f.folder());
   EXPECT_EQ(other.findChild<QComboBox*>("galvoMode")->currentData().toString(), "tcp");

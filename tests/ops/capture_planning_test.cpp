@@ -14,6 +14,8 @@
 #include "core/robot/dh_robot.h"
 #include "core/robot/positioning.h"
 #include "core/sim/rig.h"
+#include "core/sim/rig_collision.h"
+#include "core/sim/view_plan.h"
 #include "core/sim/virtual_cell.h"
 
 namespace stria {
@@ -86,6 +88,37 @@ TEST(CapturePlanning, CoverageOfHandMadeCorners) {
   EXPECT_TRUE(std::isinf(ops::cornerMotion(grid(120, 120), {cv::Point2f(1, 1)})));
 }
 
+// A ChArUco view of part of the board fills the meter with its own corners (by their ids), and
+// its parameters can be compared for novelty; a whole-board list without ids of the wrong size
+// is still skipped.
+TEST(CapturePlanning, PartialCharucoViewsFillTheCoverage) {
+  const BoardSpec board = BoardSpec::parse("charuco:6x5:30:22:DICT_4X4_50");
+  ASSERT_EQ(board.pointCount(), 20);  // 5 x 4 inner corners
+  const cv::Size image(1000, 800);
+  // Corners 0-2 and 5-7 (two rows of three), 60 px apart, near the top left.
+  std::vector<cv::Point2f> pts;
+  std::vector<int> ids;
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 3; ++c) {
+      ids.push_back(r * 5 + c);
+      pts.emplace_back(100.0f + 60 * c, 100.0f + 60 * r);
+    }
+  const ops::CaptureCoverage cov = ops::coverageOfViews(
+      {ViewObservation{"partial", pts, ids}, ViewObservation{"bad", pts, {}}}, board, image);
+  EXPECT_EQ(cov.views, 1);
+  EXPECT_GT(cov.coverage.cell_fraction, 0);
+  EXPECT_EQ(cov.coverage.cell_counts[1 * 10 + 1] + cov.coverage.cell_counts[1 * 10 + 2] +
+                cov.coverage.cell_counts[2 * 10 + 1] + cov.coverage.cell_counts[2 * 10 + 2] +
+                cov.coverage.cell_counts[0 * 10 + 1] + cov.coverage.cell_counts[1 * 10 + 0] +
+                cov.coverage.cell_counts[0 * 10 + 0] + cov.coverage.cell_counts[2 * 10 + 0] +
+                cov.coverage.cell_counts[0 * 10 + 2],
+            6);
+  const ops::ViewParameters p = ops::viewParameters(pts, board, image, ids);
+  EXPECT_LT(p.x, 0.2);
+  EXPECT_LT(p.y, 0.2);
+  EXPECT_THROW(ops::viewParameters(pts, board, image), std::invalid_argument);
+}
+
 // A pinhole camera (no distortion) looking at the board on a generic 6-axis robot: the probe
 // model recovers where the board is on the flange and how far the camera is, and every planned
 // view keeps the whole board in the image, tilted, reachable.
@@ -126,7 +159,9 @@ TEST(CapturePlanning, ViewPlanLearnsTheBoardFromProbeMoves) {
 
   ops::ViewPlanOptions options;
   options.views = 15;
-  const auto plan = ops::planCameraViews(model, robot, WorkspaceBox{}, q0, options);
+  WorkspaceBox free_space;
+  free_space.keep_out.declared = true;  // nothing around this robot
+  const auto plan = ops::planCameraViews(model, robot, free_space, q0, options);
   ASSERT_GE(plan.size(), 13u);
   for (const ops::PlannedView& v : plan) {
     EXPECT_GE(v.tilt_deg, 15 - 1e-9);
@@ -144,6 +179,25 @@ TEST(CapturePlanning, ViewPlanLearnsTheBoardFromProbeMoves) {
         std::acos(std::clamp(z.dot(T_base_board0.linear().col(2)), -1.0, 1.0)) * 180 / M_PI;
     EXPECT_NEAR(tilt, v.tilt_deg, 2.0);
   }
+  // Without any keep-out declaration it does not plan at all.
+  EXPECT_THROW(ops::planCameraViews(model, robot, WorkspaceBox{}, q0, options), std::runtime_error);
+  // A keep-out slab 30 mm below the board's lowest point at the start: every view keeps the
+  // board's printed area above it (plus the clearance), and some candidates are turned down.
+  double lowest = 1e300;
+  for (const Eigen::Vector3d& p : ops::boardPointsOnFlange(model))
+    lowest = std::min(lowest, (T0 * p).z());
+  WorkspaceBox table = free_space;
+  table.keep_out.boxes.push_back(
+      KeepOutBox::parse("table:-3000,-3000,-3000,3000,3000," + std::to_string(lowest - 30)));
+  ops::ViewPlanRefusals refusals;
+  const auto low = ops::planCameraViews(model, robot, table, q0, options, &refusals);
+  EXPECT_GT(refusals.keep_out, 0);
+  EXPECT_NE(refusals.last_keep_out.find("'table'"), std::string::npos) << refusals.last_keep_out;
+  EXPECT_GE(low.size(), 8u) << "too few views left above the slab";
+  for (const ops::PlannedView& v : low)
+    for (const cv::Point3f& p : board.objectPoints())
+      EXPECT_GT((v.T_base_flange * T_flange_board * Eigen::Vector3d(p.x, p.y, 0)).z(),
+                lowest - 30 + table.keep_out.clearance_mm - 1e-6);
   // A probe that lost the board is reported, not planned around.
   probes[2].clear();
   EXPECT_THROW(ops::fitBoardImageModel(board, image, T0, corners(T0), moves, probes),
@@ -160,6 +214,7 @@ TEST(CapturePlanning, HandEyePlanProbesFirstThenKeepsTheBoardInView) {
   ASSERT_TRUE(centre.has_value());
   ops::HandEyePlanInput in;
   in.kinematics = &rig.robot.nominal;
+  in.workspace.keep_out = sim::rigKeepOut(rig);  // the table and the prism
   in.centre_joints = *centre;
   in.T_base_centre = rig.robot.nominal.forward(*centre);
   in.camera = rig.camera.model;
@@ -185,7 +240,29 @@ TEST(CapturePlanning, HandEyePlanProbesFirstThenKeepsTheBoardInView) {
     EXPECT_TRUE(ops::boardInView(rig.camera.model, rig.board.spec,
                                  ops::predictedCamBoard(*in.estimate, p.T_base_flange),
                                  o.margin_px - 1e-6, o.max_tilt_deg + 1e-6));
+    EXPECT_FALSE(sim::rigCollision(rig, p.T_base_flange));
   }
+  // Lower the centre until the board's lowest corner is 20 mm over the table: poses that tilt
+  // it down are refused, and none that is kept reaches the table.
+  ops::HandEyePlanInput low = in;
+  double lowest = 1e300;
+  for (const Eigen::Vector3d& c : sim::boardOutline(rig.board))
+    lowest = std::min(lowest, (in.T_base_centre * rig.robot.T_flange_board * c).z());
+  low.T_base_centre.translation().z() -= lowest - 20;
+  const auto q_low = rig.robot.nominal.inverse(low.T_base_centre, *centre);
+  ASSERT_TRUE(q_low.has_value());
+  low.centre_joints = *q_low;
+  const ops::HandEyePlan low_plan = ops::planHandEyePoses(low, o);
+  EXPECT_GT(low_plan.keep_out, 0);
+  for (const auto& p : low_plan.poses) {
+    EXPECT_FALSE(sim::rigCollision(rig, p.T_base_flange));
+    double z = 1e300;
+    for (const Eigen::Vector3d& c : sim::boardOutline(rig.board))
+      z = std::min(z, (p.T_base_flange * rig.robot.T_flange_board * c).z());
+    EXPECT_GT(z, 0) << "a planned pose puts the board into the table";
+  }
+  in.workspace.keep_out = KeepOut{};
+  EXPECT_THROW(ops::planHandEyePoses(in, o), std::runtime_error);
   ops::HandEyePlanOptions bad = o;
   bad.min_rotation_deg = 40;  // above the maximum
   EXPECT_THROW(ops::planHandEyePoses(in, bad), std::invalid_argument);

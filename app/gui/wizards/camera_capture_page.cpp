@@ -238,9 +238,11 @@ void CameraCapturePage::maybeAutoCapture(const LiveDetection& d) {
   std::vector<ops::ViewParameters> captured;
   for (const auto& [name, view] : captured_)
     if (!view.corners.empty())
-      captured.push_back(ops::viewParameters(view.corners, wizard_.board(), d.image_size));
-  if (!ops::isNewView(ops::viewParameters(d.detection.points, wizard_.board(), d.image_size),
-                      captured))
+      captured.push_back(
+          ops::viewParameters(view.corners, wizard_.board(), d.image_size, view.ids));
+  if (!ops::isNewView(
+          ops::viewParameters(d.detection.points, wizard_.board(), d.image_size, d.detection.ids),
+          captured))
     return;
   captureNow();
 }
@@ -257,7 +259,9 @@ void CameraCapturePage::captureNow() {
   // The newest live corners stand in for the view's until its own image is detected, so
   // automatic capture does not take the same view twice meanwhile.
   std::vector<cv::Point2f> provisional;
-  if (last_live_ && last_live_->detection.found) provisional = last_live_->detection.points;
+  // (Whole-board detections only: a partial view's corners mean nothing without their ids.)
+  if (last_live_ && last_live_->detection.found && last_live_->detection.ids.empty())
+    provisional = last_live_->detection.points;
   auto result = std::make_shared<ops::CapturedImage>();
   const fs::path session = wizard_.sessionDir();
   capture_task_ = new Task(this);
@@ -311,6 +315,7 @@ void CameraCapturePage::onViewDetection(const ViewDetection& d) {
   View& v = it->second;
   v.detected = true;
   v.corners = d.detection.found ? d.detection.points : std::vector<cv::Point2f>{};
+  v.ids = d.detection.found ? d.detection.ids : std::vector<int>{};
   views_->setThumbnail(d.name, d.thumbnail);
   if (image_size_.area() == 0) image_size_ = d.image_size;
   if (!d.readable) views_->setViewToolTip(d.name, d.error);
@@ -319,10 +324,10 @@ void CameraCapturePage::onViewDetection(const ViewDetection& d) {
 }
 
 void CameraCapturePage::updateCoverage() {
-  std::vector<std::vector<cv::Point2f>> corners;
-  for (const auto& [name, view] : captured_) corners.push_back(view.corners);
+  std::vector<ViewObservation> views;
+  for (const auto& [name, view] : captured_) views.push_back({name, view.corners, view.ids});
   if (image_size_.area() > 0 && wizard_.board().pointCount() > 0)
-    coverage_ = ops::captureCoverage(corners, wizard_.board(), image_size_);
+    coverage_ = ops::coverageOfViews(views, wizard_.board(), image_size_);
   meter_->setCoverage(coverage_, image_size_);
 }
 

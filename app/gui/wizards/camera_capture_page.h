@@ -73,6 +73,7 @@ class CameraCapturePage : public QWizardPage {
   struct View {
     std::filesystem::path image;
     std::vector<cv::Point2f> corners;  // empty: board not found (or not detected yet)
+    std::vector<int> ids;              // a partial ChArUco view's corner ids; empty: all
     bool detected = false;             // the image itself was detected (else: live corners)
   };
   void startLive();

@@ -33,6 +33,11 @@ void CameraPlanRunner::moveJoints(const Eigen::VectorXd& joints, double speed_de
 void CameraPlanRunner::generate(const ops::ViewPlanOptions& options) {
   if (busy()) return;
   if (!robot_) return fail(tr("No robot connected: a view plan needs one."));
+  try {  // before the probes move anything
+    requireKeepOutDeclared(robot_->workspace().keep_out, "robot view plan");
+  } catch (const std::exception& e) {
+    return fail(QString::fromStdString(e.what()));
+  }
   options_ = options;
   const devices::RobotStatus st = robot_->status();
   probe_start_ = st.T_base_flange;
@@ -173,17 +178,23 @@ void CameraPlanRunner::nextProbe() {
               tr("Probing: back to the start pose"));
     return;
   }
+  ops::ViewPlanRefusals refusals;
   try {
     model_ = ops::fitBoardImageModel(board_, image_size_, probe_start_, start_corners_,
                                      probe_moves_, probe_corners_);
     plan_ = ops::planCameraViews(*model_, robot_->kinematics(), robot_->workspace(),
-                                 probe_start_joints_, options_);
+                                 probe_start_joints_, options_, &refusals);
   } catch (const std::exception& e) {
     return fail(QString::fromStdString(e.what()));
   }
   const int views = static_cast<int>(plan_.size());
-  end(tr("%n view(s) planned (board about %1 mm from the camera)", "", views)
-          .arg(qRound(model_->distance_mm)));
+  QString text = tr("%n view(s) planned (board about %1 mm from the camera)", "", views)
+                     .arg(qRound(model_->distance_mm));
+  if (refusals.keep_out > 0)
+    text += "; " +
+            tr("%n candidate(s) refused near a keep-out volume (last: %1)", "", refusals.keep_out)
+                .arg(QString::fromStdString(refusals.last_keep_out));
+  end(text);
   emit planReady(views);
 }
 

@@ -24,10 +24,12 @@ QString HandEyePlanRunner::generate(const ops::HandEyePlanInput& input,
   current_ = -1;
   QString note =
       tr("%n pose(s) planned around the robot's current pose", "", static_cast<int>(rows_.size()));
-  if (plan.unreachable + plan.out_of_view > 0)
-    note += tr(" (refused while planning: %1 unreachable, %2 with the board out of view)")
+  if (plan.unreachable + plan.out_of_view + plan.keep_out > 0)
+    note += tr(" (refused while planning: %1 unreachable, %2 with the board out of view, %3 "
+               "entering a keep-out volume)")
                 .arg(plan.unreachable)
-                .arg(plan.out_of_view);
+                .arg(plan.out_of_view)
+                .arg(plan.keep_out);
   note += ".";
   if (deferred_ > 0)
     note += " " + tr("Where the board sits on the flange is not known yet, so the plan starts "
@@ -127,10 +129,12 @@ bool HandEyePlanRunner::planRest() {
   for (int i = 0; i < add; ++i) rows_.push_back({rest.poses[i], Status::Planned, {}});
   deferred_ = 0;
   emit noteChanged(tr("%1 poses planned from the probes' estimate of the board on the flange "
-                      "(refused: %2 unreachable, %3 with the board out of view).")
+                      "(refused: %2 unreachable, %3 with the board out of view, %4 entering a "
+                      "keep-out volume).")
                        .arg(add)
                        .arg(rest.unreachable)
-                       .arg(rest.out_of_view));
+                       .arg(rest.out_of_view)
+                       .arg(rest.keep_out));
   emit changed();
   if (add == 0) {
     finish(tr("No further pose keeps the board in view and is reachable from here."));
