@@ -33,18 +33,10 @@ double cornerMotion(const std::vector<cv::Point2f>& a, const std::vector<cv::Poi
 
 CaptureCoverage captureCoverage(const std::vector<std::vector<cv::Point2f>>& views,
                                 const BoardSpec& board, cv::Size image_size) {
-  CaptureCoverage out;
   std::vector<ViewObservation> observations;
   for (const auto& corners : views)
-    if (static_cast<int>(corners.size()) == board.pointCount() && board.pointCount() > 0)
-      observations.push_back({"view " + std::to_string(observations.size()), corners});
-  out.views = static_cast<int>(observations.size());
-  if (observations.empty()) {
-    out.coverage.cell_counts.assign(kCoverageCols * kCoverageRows, 0);
-    return out;
-  }
-  out.coverage = computeCoverage(observations, board, image_size);
-  return out;
+    observations.push_back({"view " + std::to_string(observations.size()), corners});
+  return coverageOfViews(observations, board, image_size);
 }
 
 CaptureCoverage coverageOfViews(const std::vector<ViewObservation>& views, const BoardSpec& board,

@@ -88,17 +88,18 @@ std::optional<std::string> keepOutHit(const KeepOut& k, const Pose& T,
   return std::nullopt;
 }
 
-std::optional<std::string> jointPathKeepOutHit(const KeepOut& k, const DhRobot& robot,
-                                               const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
-                                               const std::vector<Eigen::Vector3d>& carried,
-                                               const std::string& carried_name, double step_deg) {
-  if (k.boxes.empty()) return std::nullopt;
-  const double dq = (q1 - q0).cwiseAbs().maxCoeff() / kDeg;
-  const int n = std::max(2, static_cast<int>(std::ceil(dq / step_deg)));
-  bool leaving = true;  // a move that starts inside may leave: checked from where it is clear
+namespace {
+
+// The first hit along a move sampled at n + 1 poses (`poseAt(s)`, s in [0, 1]). A move that
+// starts inside may leave: samples count from the first clear one on, and the end always.
+template <class PoseAt>
+std::optional<std::string> firstHitAlong(const KeepOut& k, int n, const PoseAt& poseAt,
+                                         const std::vector<Eigen::Vector3d>& carried,
+                                         const std::string& carried_name) {
+  bool leaving = true;
   for (int i = 0; i <= n; ++i) {
     const double s = static_cast<double>(i) / n;
-    auto hit = keepOutHit(k, robot.forward(q0 + s * (q1 - q0)), carried, carried_name);
+    auto hit = keepOutHit(k, poseAt(s), carried, carried_name);
     if (!hit) leaving = false;
     if (hit && (!leaving || i == n)) {
       char buf[64];
@@ -107,6 +108,19 @@ std::optional<std::string> jointPathKeepOutHit(const KeepOut& k, const DhRobot& 
     }
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> jointPathKeepOutHit(const KeepOut& k, const DhRobot& robot,
+                                               const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                                               const std::vector<Eigen::Vector3d>& carried,
+                                               const std::string& carried_name, double step_deg) {
+  if (k.boxes.empty()) return std::nullopt;
+  const double dq = (q1 - q0).cwiseAbs().maxCoeff() / kDeg;
+  const int n = std::max(2, static_cast<int>(std::ceil(dq / step_deg)));
+  return firstHitAlong(
+      k, n, [&](double s) { return robot.forward(q0 + s * (q1 - q0)); }, carried, carried_name);
 }
 
 std::optional<std::string> linearPathKeepOutHit(const KeepOut& k, const Pose& T0, const Pose& T1,
@@ -119,21 +133,15 @@ std::optional<std::string> linearPathKeepOutHit(const KeepOut& k, const Pose& T0
   const double angle = r0.angularDistance(r1) / kDeg;
   const int n =
       std::max(2, static_cast<int>(std::ceil(std::max(dist / step_mm, angle / step_deg))));
-  bool leaving = true;
-  for (int i = 0; i <= n; ++i) {
-    const double s = static_cast<double>(i) / n;
-    Pose T = Pose::Identity();
-    T.linear() = r0.slerp(s, r1).toRotationMatrix();
-    T.translation() = T0.translation() + s * (T1.translation() - T0.translation());
-    auto hit = keepOutHit(k, T, carried, carried_name);
-    if (!hit) leaving = false;
-    if (hit && (!leaving || i == n)) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, " (%.0f %% along the move)", 100 * s);
-      return *hit + buf;
-    }
-  }
-  return std::nullopt;
+  return firstHitAlong(
+      k, n,
+      [&](double s) {
+        Pose T = Pose::Identity();
+        T.linear() = r0.slerp(s, r1).toRotationMatrix();
+        T.translation() = T0.translation() + s * (T1.translation() - T0.translation());
+        return T;
+      },
+      carried, carried_name);
 }
 
 std::vector<Eigen::Vector3d> rectanglePoints(const Pose& T, double x0, double y0, double x1,
