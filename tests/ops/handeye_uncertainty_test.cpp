@@ -42,8 +42,12 @@ TEST(HandEyeUncertainty, ActualErrorOverPredictedSigmaIsNearOneOnAFewSeeds) {
       "[ uncertainty   ] ratios over 4 seeds: X rot %.2f, X trans %.2f, tool %.2f "
       "(calibration %.2f)\n",
       r.ratio_X_rot, r.ratio_X_trans, r.ratio_tool_trans, r.ratio_tool_calibration);
-  EXPECT_GT(r.ratio_tool_calibration, 0.5);
-  EXPECT_LT(r.ratio_tool_calibration, 2.0);
+  // The tool's sigma includes the mount drawing's stated accuracy (since 2471c9d), so it is
+  // judged against the tool's whole error (1.15 over these 4 seeds on CI); the calibration's own
+  // share alone (0.42) is smaller than that sigma by design.
+  EXPECT_GT(r.ratio_tool_trans, 0.5);
+  EXPECT_LT(r.ratio_tool_trans, 2.0);
+  EXPECT_LT(r.ratio_tool_calibration, r.ratio_tool_trans);
   // X: far from the image-only covariance's 12-15, not yet 1 (see above).
   for (double ratio : {r.ratio_X_rot, r.ratio_X_trans}) {
     EXPECT_GT(ratio, 0.5);
